@@ -1,0 +1,69 @@
+# Jupyter Book 1 configuration: https://jupyterbook.org/en/stable/customize/config.html
+title: "Global dynamics of gliding animals, computed"
+author: "the glidelib developers"
+copyright: "2026"
+logo: ""
+only_build_toc_files: true
+exclude_patterns: [_build, "**.ipynb_checkpoints", README.md, data, tests, benchmarks, tools, .ci]
+
+execute:
+  execute_notebooks: force
+  timeout: 1200
+  allow_errors: false
+  stderr_output: remove-warn
+  run_in_temp: false
+
+parse:
+  myst_enable_extensions:
+    - amsmath
+    - dollarmath
+    - colon_fence
+    - deflist
+    - substitution
+
+bibtex_bibfiles:
+  - references.bib
+
+repository:
+  url: https://github.com/glidelib/glidelib
+  path_to_book: .
+  branch: main
+
+launch_buttons:
+  notebook_interface: classic
+
+html:
+  use_download_button: true
+  use_issues_button: false
+  use_repository_button: false
+  home_page_in_navbar: true
+  extra_footer: "Reproduces and extends the supplement of Yeaton, Socha &amp; Ross (2017), Bioinspir. Biomim. 12: 026013."
+
+sphinx:
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.napoleon
+    - sphinx.ext.mathjax
+    - sphinx-mathjax-offline
+  config:
+    numfig: true
+    math_numfig: true
+    math_eqref_format: "({number})"
+    numfig_secnum_depth: 1
+    bibtex_reference_style: author_year
+    bibtex_default_style: plain
+    autodoc_member_order: bysource
+    autodoc_typehints: none
+    napoleon_numpy_docstring: true
+    napoleon_google_docstring: false
+    nitpick_ignore_regex:
+      - ["py:class", ".*"]
+      - ["py:obj", ".*"]
+      - ["py:data", ".*"]
+      - ["py:func", ".*"]
+      - ["py:meth", ".*"]
+      - ["py:exc", ".*"]
+      - ["py:mod", ".*"]
+      - ["py:attr", ".*"]
+    suppress_warnings: ["mystnb.unknown_mime_type"]
+    html_show_copyright: false

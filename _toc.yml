@@ -1,0 +1,13 @@
+# Table of contents: https://jupyterbook.org/en/stable/structure/toc.html
+format: jb-book
+root: book/intro
+parts:
+  - caption: Chapters
+    chapters:
+      - file: book/linear_stability
+      - file: book/scaling
+      - file: book/constant_coefficients
+  - caption: Reference
+    chapters:
+      - file: book/api
+      - file: book/bibliography

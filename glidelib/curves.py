@@ -1,0 +1,329 @@
+"""Lift and drag coefficient curves, C_L(alpha) and C_D(alpha), over a valid range.
+
+:class:`AeroCurves` is what every dynamical computation in glidelib takes.
+It knows the curves, their first three derivatives and the range of angles
+of attack where they are backed by data; outside that range it refuses to
+answer (or answers NaN when asked to), so nothing is extrapolated silently.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Literal, Sequence
+
+import numpy as np
+from scipy.interpolate import BSpline, UnivariateSpline
+
+from .errors import OutOfRangeError
+
+__all__ = ["AeroCurves", "validate_angles"]
+
+Outside = Literal["raise", "nan", "extrapolate"]
+_MAX_DERIVATIVE = 3
+_EDGE_TOL = 1e-12
+
+
+class _Polynomial:
+    """Polynomial in (alpha - alpha0) with precomputed derivatives."""
+
+    def __init__(self, coefs: Sequence[float], alpha0: float):
+        coefs = np.atleast_1d(np.asarray(coefs, dtype=float))
+        if coefs.ndim != 1 or coefs.size == 0 or not np.all(np.isfinite(coefs)):
+            raise ValueError("polynomial coefficients must be a non-empty 1-d list of finite numbers")
+        self.alpha0 = float(alpha0)
+        p = np.polynomial.Polynomial(coefs)
+        self._derivs = [p] + [p.deriv(n) for n in range(1, _MAX_DERIVATIVE + 1)]
+        self.coefs = coefs
+
+    def __call__(self, alpha: np.ndarray, n: int) -> np.ndarray:
+        return self._derivs[n](alpha - self.alpha0)
+
+    def describe(self) -> str:
+        return f"polynomial of degree {self.coefs.size - 1} in (alpha - {self.alpha0:.4g})"
+
+
+class _Spline:
+    """B-spline with precomputed derivatives (derivatives above the degree are zero)."""
+
+    def __init__(self, spline: BSpline, n_points: int, s: float):
+        self.k = int(spline.k)
+        self._derivs = [spline] + [
+            spline.derivative(n) if n <= self.k else None
+            for n in range(1, _MAX_DERIVATIVE + 1)
+        ]
+        self.n_points = n_points
+        self.s = s
+
+    def __call__(self, alpha: np.ndarray, n: int) -> np.ndarray:
+        d = self._derivs[n]
+        if d is None:
+            return np.zeros_like(alpha)
+        return d(alpha)
+
+    def describe(self) -> str:
+        return f"spline k={self.k}, s={self.s:g} on {self.n_points} points"
+
+
+def validate_angles(alpha, name: str = "alpha", min_points: int = 1) -> np.ndarray:
+    """Check that measured angles are finite and strictly increasing.
+
+    Parameters
+    ----------
+    alpha : array_like
+        Angles of attack in radians.
+    name : str
+        Name used in error messages.
+    min_points : int
+        Fewest points accepted.
+
+    Returns
+    -------
+    ndarray
+        The angles as a float array.
+
+    Raises
+    ------
+    ValueError
+        With a message saying what is wrong and how to fix it.
+    """
+    a = np.asarray(alpha, dtype=float)
+    if a.ndim != 1:
+        raise ValueError(f"{name} must be a 1-d array of angles, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        bad = np.flatnonzero(~np.isfinite(a))
+        raise ValueError(
+            f"{name} contains NaN or infinite values (at positions {bad[:5].tolist()}); "
+            "remove those measurements before fitting."
+        )
+    if a.size < min_points:
+        raise ValueError(
+            f"{name} has {a.size} points, but at least {min_points} are needed "
+            "(a spline of degree k needs more than k points)."
+        )
+    d = np.diff(a)
+    if np.any(d <= 0):
+        i = int(np.flatnonzero(d <= 0)[0])
+        what = "repeated" if d[i] == 0 else "not increasing"
+        raise ValueError(
+            f"{name} must increase strictly, but the angles at positions {i} and {i + 1} "
+            f"are {what} ({np.rad2deg(a[i]):.3f} and {np.rad2deg(a[i + 1]):.3f} deg). "
+            "Sort the measurements by angle (numpy.argsort) and average repeats."
+        )
+    if np.max(np.abs(a)) > 2 * np.pi + 1e-9:
+        raise ValueError(
+            f"{name} reaches {np.max(np.abs(a)):.3g}, more than a full turn in radians: "
+            "were degrees passed where radians are expected? Use numpy.deg2rad."
+        )
+    return a
+
+
+def _check_values(y, n: int, name: str) -> np.ndarray:
+    y = np.asarray(y, dtype=float)
+    if y.shape != (n,):
+        raise ValueError(f"{name} must have one value per angle ({n}), got shape {y.shape}")
+    if not np.all(np.isfinite(y)):
+        raise ValueError(f"{name} contains NaN or infinite values; remove those measurements.")
+    return y
+
+
+def _fit_one(alpha, y, k: int, s: float, name: str) -> _Spline:
+    if not (1 <= k <= 5):
+        raise ValueError(f"spline degree k must be between 1 and 5, got {k}")
+    alpha = validate_angles(alpha, f"the angles of {name}", min_points=k + 1)
+    y = _check_values(y, alpha.size, name)
+    if s < 0:
+        raise ValueError(f"the smoothing factor s must be >= 0, got {s}")
+    spl = UnivariateSpline(alpha, y, k=k, s=s)
+    t, c, kk = spl._eval_args
+    return _Spline(BSpline(t, c, kk, extrapolate=True), alpha.size, s)
+
+
+@dataclass(frozen=True, eq=False)
+class AeroCurves:
+    """Lift and drag coefficients as smooth functions of the angle of attack.
+
+    Build one with :meth:`constant`, :meth:`fit` or :meth:`from_polynomials`.
+
+    Attributes
+    ----------
+    alpha_range : tuple of float
+        ``(alpha_min, alpha_max)`` in radians where the curves are valid
+        (may be infinite for constant coefficients).
+    label : str
+        Free text shown by ``repr``.
+    """
+
+    _cl: object = field(repr=False)
+    _cd: object = field(repr=False)
+    alpha_range: tuple[float, float]
+    label: str = ""
+
+    # -- constructors -------------------------------------------------------
+    @classmethod
+    def constant(cls, cl: float, cd: float, label: str = "") -> "AeroCurves":
+        """Constant coefficients, valid at every angle of attack (supplement §3)."""
+        cl, cd = float(cl), float(cd)
+        if not (np.isfinite(cl) and np.isfinite(cd)):
+            raise ValueError("constant coefficients must be finite numbers")
+        return cls(
+            _Polynomial([cl], 0.0),
+            _Polynomial([cd], 0.0),
+            (-np.inf, np.inf),
+            label or f"constant C_L={cl:g}, C_D={cd:g}",
+        )
+
+    @classmethod
+    def fit(
+        cls,
+        alpha,
+        cl,
+        cd,
+        k: int = 3,
+        s: float | tuple[float, float] = 0.0,
+        alpha_range: tuple[float, float] | None = None,
+        *,
+        alpha_cd=None,
+        label: str = "",
+    ) -> "AeroCurves":
+        """Smoothing splines through measured coefficients (the 2017 analysis' method).
+
+        Parameters
+        ----------
+        alpha : array_like
+            Angles of attack of the lift (and, unless ``alpha_cd`` is given,
+            drag) measurements, in radians, strictly increasing.
+        cl, cd : array_like
+            Measured lift and drag coefficients.
+        k : int
+            Spline degree (3: cubic). Derivatives above ``k`` are zero.
+        s : float or (float, float)
+            FITPACK smoothing factor (``scipy.interpolate.UnivariateSpline``),
+            one value for both curves or ``(s_cl, s_cd)``; 0 interpolates.
+        alpha_range : (float, float), optional
+            Valid range in radians; defaults to the span covered by both data
+            sets, and may not reach beyond it.
+        alpha_cd : array_like, optional
+            Angles of the drag measurements when they differ from the lift's.
+        label : str
+            Free text shown by ``repr``.
+        """
+        s_cl, s_cd = (s, s) if np.ndim(s) == 0 else tuple(s)
+        a_cd = alpha if alpha_cd is None else alpha_cd
+        spl_cl = _fit_one(alpha, cl, k, float(s_cl), "C_L")
+        spl_cd = _fit_one(a_cd, cd, k, float(s_cd), "C_D")
+        a_l, a_d = np.asarray(alpha, float), np.asarray(a_cd, float)
+        lo = max(a_l[0], a_d[0])
+        hi = min(a_l[-1], a_d[-1])
+        if alpha_range is None:
+            alpha_range = (lo, hi)
+        alpha_range = cls._check_range(alpha_range)
+        if alpha_range[0] < lo - 1e-9 or alpha_range[1] > hi + 1e-9:
+            raise ValueError(
+                f"alpha_range {np.rad2deg(alpha_range).round(3).tolist()} deg reaches beyond "
+                f"the measured angles ({np.rad2deg(lo):.3f} to {np.rad2deg(hi):.3f} deg); "
+                "glidelib does not extrapolate measured curves."
+            )
+        return cls(spl_cl, spl_cd, alpha_range, label)
+
+    @classmethod
+    def from_polynomials(
+        cls,
+        cl_coefs,
+        cd_coefs,
+        alpha0: float = 0.0,
+        alpha_range: tuple[float, float] = (-np.pi / 2, np.pi / 2),
+        label: str = "",
+    ) -> "AeroCurves":
+        """Analytic curves: polynomials in ``(alpha - alpha0)``, coefficients lowest power first.
+
+        Example: thin-airfoil lift ``C_L = 2 pi alpha`` with a parabolic drag
+        polar ``C_D = C_D0 + K C_L^2`` is
+        ``from_polynomials([0, 2*pi], [C_D0, 0, K*(2*pi)**2])``.
+        """
+        return cls(
+            _Polynomial(cl_coefs, alpha0),
+            _Polynomial(cd_coefs, alpha0),
+            cls._check_range(alpha_range),
+            label,
+        )
+
+    @staticmethod
+    def _check_range(alpha_range) -> tuple[float, float]:
+        lo, hi = (float(v) for v in alpha_range)
+        if np.isnan(lo) or np.isnan(hi) or not lo < hi:
+            raise ValueError(f"alpha_range must be (low, high) with low < high, got {alpha_range}")
+        return (lo, hi)
+
+    # -- evaluation ---------------------------------------------------------
+    def in_range(self, alpha) -> np.ndarray:
+        """Boolean mask: where ``alpha`` (rad) lies in the valid range."""
+        a = np.asarray(alpha, dtype=float)
+        lo, hi = self.alpha_range
+        return (a >= lo - _EDGE_TOL) & (a <= hi + _EDGE_TOL)
+
+    def _evaluate(self, which, alpha, n: int, outside: Outside):
+        if n not in range(_MAX_DERIVATIVE + 1):
+            raise ValueError(f"derivative order n must be 0, 1, 2 or 3, got {n}")
+        a = np.asarray(alpha, dtype=float)
+        if outside == "extrapolate":
+            return which(a, n)
+        inside = self.in_range(a)
+        if outside == "raise":
+            if not np.all(inside):
+                bad = a[~inside]
+                bad = bad[np.isfinite(bad)] if np.any(np.isfinite(bad)) else bad
+                lo, hi = np.rad2deg(self.alpha_range)
+                raise OutOfRangeError(
+                    f"angle of attack {np.rad2deg(bad.flat[0]):.3f} deg is outside the "
+                    f"range of the lift and drag data ({lo:.3f} to {hi:.3f} deg); "
+                    "glidelib does not extrapolate. Pass outside='nan' to mask such "
+                    "angles instead."
+                )
+            return which(a, n)
+        if outside == "nan":
+            out = which(np.where(inside, a, np.clip(a, *self._finite_range())), n)
+            return np.where(inside, out, np.nan)
+        raise ValueError(f"outside must be 'raise', 'nan' or 'extrapolate', got {outside!r}")
+
+    def _finite_range(self):
+        lo, hi = self.alpha_range
+        return (max(lo, -1e300), min(hi, 1e300))
+
+    def cl(self, alpha, n: int = 0, outside: Outside = "raise"):
+        """Lift coefficient C_L (n=0) or its n-th derivative in alpha (rad)."""
+        return self._evaluate(self._cl, alpha, n, outside)
+
+    def cd(self, alpha, n: int = 0, outside: Outside = "raise"):
+        """Drag coefficient C_D (n=0) or its n-th derivative in alpha (rad)."""
+        return self._evaluate(self._cd, alpha, n, outside)
+
+    def lift_to_drag(self, alpha, outside: Outside = "raise"):
+        """The lift-to-drag ratio C_L/C_D."""
+        return self.cl(alpha, outside=outside) / self.cd(alpha, outside=outside)
+
+    def derivatives(self, alpha, outside: Outside = "raise"):
+        """All coefficients at once: ``(cl, cl', cl'', cl''', cd, cd', cd'', cd''')``."""
+        return tuple(self.cl(alpha, n, outside) for n in range(4)) + tuple(
+            self.cd(alpha, n, outside) for n in range(4)
+        )
+
+    @property
+    def alpha_range_deg(self) -> tuple[float, float]:
+        """The valid range in degrees (for labels and tables)."""
+        lo, hi = self.alpha_range
+        return (float(np.rad2deg(lo)), float(np.rad2deg(hi)))
+
+    @property
+    def is_constant(self) -> bool:
+        """True for constant coefficients (no dependence on alpha)."""
+        return all(
+            isinstance(c, _Polynomial) and c.coefs.size == 1 for c in (self._cl, self._cd)
+        )
+
+    def __repr__(self) -> str:
+        lo, hi = self.alpha_range_deg
+        name = f"{self.label!r}, " if self.label else ""
+        return (
+            f"AeroCurves({name}C_L: {self._cl.describe()}, C_D: {self._cd.describe()}, "
+            f"alpha {lo:.1f} to {hi:.1f} deg)"
+        )
