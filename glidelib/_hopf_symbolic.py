@@ -1,0 +1,206 @@
+r"""SymPy derivation of every term of the Hopf analysis (supplement §6.2), built once and cached.
+
+Private to :mod:`glidelib.hopf`.  Nothing here is transcribed from the
+supplement: the vector field is expanded from the polar equations of motion
+(main text 2.7-2.8) about an equilibrium, with the coefficient curves
+replaced by their cubic Taylor polynomials (exact through third order), and
+the equilibrium conditions :math:`\cos\gamma^* = \hat v^{*2} C_L`,
+:math:`\sin\gamma^* = \hat v^{*2} C_D` (6.2) used to remove
+:math:`\gamma^*`.  (A separate third-order expansion for the manifold
+chapter lives in ``glidelib.expansion``; this module builds what the Hopf
+analysis needs by itself to avoid depending on it.)
+
+Symbols: ``cl0..cl3`` = C_L and its first three derivatives at
+:math:`\alpha^*`, likewise ``cd0..cd3``; ``v`` = :math:`\hat v^*`; ``w`` =
+:math:`\omega`.
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import sympy as sp
+
+CL = sp.symbols("cl0:4", real=True)
+CD = sp.symbols("cd0:4", real=True)
+V, W = sp.symbols("v w", positive=True)
+PSI, R, X, Y = sp.symbols("psi r x y", real=True)
+ARGS = (*CL, *CD, V, W)
+#: the Hopf condition (6.28), trace zero
+HOPF = {CL[1]: -3 * CD[0]}
+#: omega^2 = det A at the Hopf point, in terms of the curves (derived in :func:`linear_part`)
+DERIVATIVE_NAMES = ("xx", "xy", "yy", "xxx", "xxy", "xyy", "yyy")
+
+
+def polar_field_about_equilibrium():
+    r"""(psi', r') as exact functions of (psi, r) about an equilibrium, curves as cubic Taylor polynomials."""
+    cl = CL[0] + CL[1] * PSI + CL[2] * PSI**2 / 2 + CL[3] * PSI**3 / 6
+    cd = CD[0] + CD[1] * PSI + CD[2] * PSI**2 / 2 + CD[3] * PSI**3 / 6
+    cg, sg = V**2 * CL[0], V**2 * CD[0]  # cos gamma*, sin gamma* from (6.2)
+    cos_g = cg * sp.cos(PSI) - sg * sp.sin(PSI)
+    sin_g = sg * sp.cos(PSI) + cg * sp.sin(PSI)
+    g1 = -(V + R) * cl + cos_g / (V + R)
+    g2 = -((V + R) ** 2) * cd + sin_g
+    return sp.Matrix([g1, g2])
+
+
+def _at_origin(expr, *wrt):
+    return sp.simplify(sp.diff(expr, *wrt).subs({PSI: 0, R: 0, X: 0, Y: 0}))
+
+
+@lru_cache(maxsize=None)
+def linear_part():
+    """The Jacobian A of (psi', r') at the origin (compare (6.22)) and its trace and determinant."""
+    g = polar_field_about_equilibrium()
+    a = sp.Matrix(2, 2, lambda i, j: _at_origin(g[i], (PSI, R)[j]))
+    return a, sp.factor(a.trace()), sp.expand(a.det())
+
+
+@lru_cache(maxsize=None)
+def taylor_coefficients_psi_r():
+    """Second and third order Taylor coefficients of (psi', r') (compare (6.17)-(6.21)).
+
+    Returns a dict ``{(i, p, q): coefficient of psi^p r^q in component i}`` for p + q in {2, 3}.
+    """
+    g = polar_field_about_equilibrium()
+    out = {}
+    for i in range(2):
+        for n in (2, 3):
+            for p in range(n + 1):
+                q = n - p
+                d = _at_origin(g[i], *([PSI] * p + [R] * q))
+                out[(i, p, q)] = sp.simplify(d / (sp.factorial(p) * sp.factorial(q)))
+    return out
+
+
+def eigenbasis():
+    r"""P = [u v] of (6.34) at a Hopf point, with A u = omega v and A v = -omega u."""
+    return sp.Matrix([[2 * CL[0], 0], [2 * V * CD[0], W]])
+
+
+def omega_squared():
+    """det A at the Hopf point (6.28) substituted: omega^2 in terms of the curves."""
+    return sp.factor(linear_part()[2].subs(HOPF))
+
+
+@lru_cache(maxsize=None)
+def eigenbasis_derivatives():
+    r"""Partial derivatives at the origin of F(P(x, y)) and f = P^{-1} F(P(x, y)) (compare (6.36)-(6.41)).
+
+    F is the nonlinear part of (psi', r'), i.e. the field minus A (psi, r).
+
+    Returns
+    -------
+    (dict, dict)
+        ``F[(i, name)]`` and ``f[(i, name)]`` for i in {0, 1} (components 1 and 2)
+        and name in :data:`DERIVATIVE_NAMES`, all at the Hopf point.
+    """
+    g = polar_field_about_equilibrium()
+    a = linear_part()[0]
+    nonlinear = g - a * sp.Matrix([PSI, R])
+    p = eigenbasis()
+    sub = {PSI: (p * sp.Matrix([X, Y]))[0], R: (p * sp.Matrix([X, Y]))[1]}
+    big_f = (nonlinear.subs(sub)).subs(HOPF)
+    small_f = p.inv() * big_f
+    out_big, out_small = {}, {}
+    for name in DERIVATIVE_NAMES:
+        wrt = [X if c == "x" else Y for c in name]
+        for i in range(2):
+            out_big[(i, name)] = sp.factor(_at_origin(big_f[i], *wrt))
+            out_small[(i, name)] = sp.factor(_at_origin(small_f[i], *wrt))
+    return out_big, out_small
+
+
+def lyapunov_coefficient_expression(f):
+    r"""The first Lyapunov coefficient of x' = -w y + f^1, y' = w x + f^2 (Guckenheimer & Holmes 3.4.11).
+
+    ``f`` maps ``(i, name)`` to the partial derivatives at the origin.
+    """
+    f1 = {n: f[(0, n)] for n in DERIVATIVE_NAMES}
+    f2 = {n: f[(1, n)] for n in DERIVATIVE_NAMES}
+    return (f1["xxx"] + f1["xyy"] + f2["xxy"] + f2["yyy"]) / 16 + (
+        f1["xy"] * (f1["xx"] + f1["yy"]) - f2["xy"] * (f2["xx"] + f2["yy"]) - f1["xx"] * f2["xx"] + f1["yy"] * f2["yy"]
+    ) / (16 * W)
+
+
+@lru_cache(maxsize=None)
+def crossing_speed_expressions():
+    r"""d(tau-bar)/d(alpha) and d(theta)/d(alpha) along the equilibria, as functions of the curve derivatives.
+
+    tau-bar(alpha) = -v*(alpha) (C_L'(alpha) + 3 C_D(alpha)) with v* = (C_L^2 + C_D^2)^(-1/4), and
+    theta(alpha) = alpha - atan(C_D / C_L).
+    """
+    al = sp.symbols("alpha", real=True)
+    cl_f, cd_f = sp.Function("C_L")(al), sp.Function("C_D")(al)
+    v_f = (cl_f**2 + cd_f**2) ** sp.Rational(-1, 4)
+    tau = -v_f * (sp.diff(cl_f, al) + 3 * cd_f)
+    theta = al - sp.atan(cd_f / cl_f)
+    rep = {}
+    for k in (3, 2, 1):
+        rep[sp.diff(cl_f, al, k)] = CL[k]
+        rep[sp.diff(cd_f, al, k)] = CD[k]
+    rep_0 = {cl_f: CL[0], cd_f: CD[0]}
+    dtau = sp.diff(tau, al).subs(rep).subs(rep_0)
+    dtheta = sp.simplify(sp.diff(theta, al).subs(rep).subs(rep_0))
+    return sp.simplify(dtau), dtheta
+
+
+@lru_cache(maxsize=None)
+def numeric_functions():
+    """Lambdified (numpy) functions of ``ARGS``: the f-derivatives, F-derivatives, a, dtau/dalpha, dtheta/dalpha."""
+    big, small = eigenbasis_derivatives()
+    a_expr = lyapunov_coefficient_expression(small)
+    dtau, dtheta = crossing_speed_expressions()
+    lam = lambda e: sp.lambdify(ARGS, e, "numpy")  # noqa: E731
+    return {
+        "F": {k: lam(e) for k, e in big.items()},
+        "f": {k: lam(e) for k, e in small.items()},
+        "a": lam(a_expr),
+        "dtau_dalpha": lam(dtau),
+        "dtheta_dalpha": lam(dtheta),
+    }
+
+
+def supplement_640():
+    r"""The twelve derivatives of (6.40) exactly as the supplement prints them, for comparison only.
+
+    The supplement calls these F (derivatives in the eigenbasis of the nonlinear part,
+    before P^{-1} is applied). Keys as in :func:`eigenbasis_derivatives`.
+    Not used for any computation in glidelib.
+    """
+    cl, dcl, ddcl, dddcl = CL
+    cd, dcd, ddcd, _ = CD
+    v, w = V, W
+    k = cl**2 - cl * dcd - 2 * cd**2
+    return {
+        (0, "xx"): v * (4 * cl**3 - 4 * cl**3 * ddcl + 36 * cl * cd**2),
+        (0, "xy"): w * 12 * cl * cd,
+        (0, "yy"): v * 4 * cl * k,
+        (1, "xx"): -(v**2) * (4 * cl**2 * cd + 8 * cd**3 + 4 * cl**2 * ddcd + 16 * cl * cd * dcd),
+        (1, "xy"): -v * w * (cl * dcl + cd**2),
+        (1, "yy"): -(v**2) * 4 * cd * k,
+        (0, "xxx"): -v * (8 * cl**3 * dddcl + 24 * cl**2 * cd * ddcl + 96 * cl * cd**3 - 32 * cl**3 * cd),
+        (0, "xyy"): -v * 32 * cd * cl * k,
+        (0, "xxy"): v * (4 * (cl - ddcl) * cl**2 * (w / v) - 40 * cl * cd**2 * (w / v)),
+        (0, "yyy"): -v * 12 * cl * k * (w / v),
+        (1, "xxy"): -v * w * (8 * cl**2 * ddcd + 8 * cl * cd * dcd),
+        (1, "yyy"): sp.Integer(0),
+    }
+
+
+def supplement_differences():
+    """Where (6.40) differs from the derivation: ``{key: (ours, supplement's, ours - supplement's)}``.
+
+    Compared at the Hopf point, with omega^2 replaced by det A; only keys whose
+    difference does not simplify to zero are returned.
+    """
+    big, _ = eigenbasis_derivatives()
+    w2 = omega_squared()
+    out = {}
+    for key, theirs in supplement_640().items():
+        ours = big[key]
+        diff = sp.expand((ours - theirs.subs(HOPF)) * V**2)
+        diff = sp.factor(sp.rem(diff, W**2 - w2, W) / V**2)
+        if diff != 0:
+            out[key] = (ours, theirs, diff)
+    return out

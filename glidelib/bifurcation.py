@@ -1,0 +1,349 @@
+r"""Pitch bifurcation diagrams: every equilibrium branch as the pitch varies (supplement §6.1-6.2).
+
+The equilibrium conditions (6.2) involve the angle of attack only through
+:math:`C_L(\alpha)` and :math:`C_D(\alpha)`, so every :math:`\alpha` in the
+valid range is an equilibrium for exactly one pitch,
+
+.. math::
+
+    \gamma^*(\alpha) = \operatorname{atan2}(C_D, C_L), \qquad
+    \theta(\alpha) = \alpha - \gamma^*(\alpha),
+
+and a branch of equilibria is an explicit curve parametrised by
+:math:`\alpha`.  No search over a :math:`(\theta, \gamma)` grid is needed.
+
+Differentiating,
+
+.. math::
+
+    \frac{d\gamma^*}{d\alpha} = \frac{C_L C_D' - C_D C_L'}{C_L^2 + C_D^2}, \qquad
+    \frac{d\theta}{d\alpha} = 1 - \frac{d\gamma^*}{d\alpha}
+      = \frac{C_L^2 + C_D^2 + C_L' C_D - C_D' C_L}{C_L^2 + C_D^2}
+      = \Delta \sin^2\gamma^* = \tfrac12 \hat v^{*2} \bar\Delta ,
+
+with :math:`\Delta` and :math:`\bar\Delta` of (6.24)-(6.25).  So the pitch
+turns back (a fold, or saddle-node point) exactly where :math:`\Delta`
+changes sign, i.e. where the supplement's saddle criterion
+:math:`(C_L/C_D)' < -[1 + (C_L/C_D)^2]` (section 1) switches on or off, and
+the saddles are the part of a branch where :math:`\theta` decreases with
+:math:`\alpha`.  Hopf points are the zeros of the trace
+:math:`\bar\tau = -\hat v^*(C_L' + 3C_D)` with :math:`\bar\Delta > 0`
+(6.28)-(6.29).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import brentq
+
+from .curves import AeroCurves
+from .equilibria import classify, equilibrium_state, trace_determinant
+
+__all__ = [
+    "BifurcationDiagram",
+    "EquilibriumBranch",
+    "FoldPoint",
+    "HopfPoint",
+    "bifurcation_diagram",
+    "pitch_slope",
+]
+
+_SAMPLES = 2001
+
+
+def pitch_slope(curves: AeroCurves, alpha):
+    r"""d(theta)/d(alpha) along the equilibria: (C_L^2 + C_D^2 + C_L'C_D - C_D'C_L)/(C_L^2 + C_D^2).
+
+    Equal to :math:`\Delta \sin^2\gamma^*` with :math:`\Delta` of (6.24),
+    and to :math:`\hat v^{*2}\bar\Delta/2`; it vanishes at folds.
+    """
+    alpha = np.asarray(alpha, dtype=float)
+    cl, dcl = curves.cl(alpha), curves.cl(alpha, 1)
+    cd, dcd = curves.cd(alpha), curves.cd(alpha, 1)
+    q = cl**2 + cd**2
+    return (q + dcl * cd - dcd * cl) / q
+
+
+def _trace_factor(curves: AeroCurves, alpha):
+    """C_L' + 3 C_D: the trace (6.22) is -v* times this, so Hopf points are its zeros (6.28)."""
+    alpha = np.asarray(alpha, dtype=float)
+    return curves.cl(alpha, 1) + 3.0 * curves.cd(alpha)
+
+
+def _eigenvalues(trace, det):
+    """Both eigenvalues from trace and determinant, the larger real part (then imaginary part) first."""
+    root = np.emath.sqrt(np.asarray(trace**2 - 4.0 * det, dtype=complex))
+    ev = np.stack([(trace + root) / 2.0, (trace - root) / 2.0], axis=-1)
+    # for complex pairs put the positive imaginary part first
+    swap = ev[..., 0].imag < ev[..., 1].imag
+    ev[swap] = ev[swap][:, ::-1]
+    return ev
+
+
+@dataclass(frozen=True)
+class FoldPoint:
+    """A saddle-node (fold) point of the equilibria: d(theta)/d(alpha) = 0.
+
+    Attributes
+    ----------
+    pitch, gamma, alpha : float
+        Pitch, glide angle and angle of attack (rad).
+    v : float
+        Rescaled speed.
+    curvature : float
+        d^2(theta)/d(alpha)^2 there: negative where the pitch reaches a maximum
+        along the branch, positive at a minimum.
+    """
+
+    pitch: float
+    gamma: float
+    alpha: float
+    v: float
+    curvature: float
+
+    @property
+    def pitch_deg(self) -> float:
+        return float(np.rad2deg(self.pitch))
+
+    @property
+    def gamma_deg(self) -> float:
+        return float(np.rad2deg(self.gamma))
+
+    @property
+    def alpha_deg(self) -> float:
+        return float(np.rad2deg(self.alpha))
+
+    def __repr__(self) -> str:
+        return (
+            f"FoldPoint(pitch {self.pitch_deg:.4f} deg, gamma {self.gamma_deg:.4f} deg, "
+            f"alpha {self.alpha_deg:.4f} deg, v {self.v:.4f})"
+        )
+
+
+@dataclass(frozen=True)
+class HopfPoint:
+    """A Hopf point: trace of (6.22) zero, determinant positive (6.28)-(6.29).
+
+    Attributes
+    ----------
+    pitch, gamma, alpha : float
+        Pitch theta-bar, glide angle and angle of attack (rad).
+    v : float
+        Rescaled speed.
+    omega : float
+        sqrt(det A), the imaginary part of the eigenvalues there.
+    """
+
+    pitch: float
+    gamma: float
+    alpha: float
+    v: float
+    omega: float
+
+    @property
+    def pitch_deg(self) -> float:
+        return float(np.rad2deg(self.pitch))
+
+    @property
+    def gamma_deg(self) -> float:
+        return float(np.rad2deg(self.gamma))
+
+    @property
+    def alpha_deg(self) -> float:
+        return float(np.rad2deg(self.alpha))
+
+    def __repr__(self) -> str:
+        return (
+            f"HopfPoint(pitch {self.pitch_deg:.4f} deg, gamma {self.gamma_deg:.4f} deg, "
+            f"alpha {self.alpha_deg:.4f} deg, v {self.v:.4f}, omega {self.omega:.4f})"
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class EquilibriumBranch:
+    """One branch of equilibria between folds (or ends of the valid range), sampled in alpha.
+
+    All arrays have one entry per point, ordered by increasing alpha; along a
+    branch the pitch is monotonic.
+
+    Attributes
+    ----------
+    alpha, pitch, gamma, v : ndarray
+        Angle of attack, pitch, glide angle (rad) and rescaled speed.
+    trace, determinant : ndarray
+        Trace and determinant of the Jacobian (6.22).
+    eigenvalues : ndarray (n, 2), complex
+        Larger real part first.
+    kind : ndarray of str
+        Kind of each point (:func:`glidelib.classify`).
+    """
+
+    alpha: np.ndarray
+    pitch: np.ndarray
+    gamma: np.ndarray
+    v: np.ndarray
+    trace: np.ndarray
+    determinant: np.ndarray
+    eigenvalues: np.ndarray
+    kind: np.ndarray
+
+    @property
+    def pitch_increasing(self) -> bool:
+        """True if the pitch grows with alpha along this branch (no saddles), False if it falls."""
+        return bool(self.pitch[-1] > self.pitch[0])
+
+    def __len__(self) -> int:
+        return self.alpha.size
+
+    def __repr__(self) -> str:
+        kinds = sorted(set(self.kind.tolist()))
+        p = np.rad2deg(self.pitch[[0, -1]])
+        a = np.rad2deg(self.alpha[[0, -1]])
+        return (
+            f"EquilibriumBranch({self.alpha.size} points, alpha {a[0]:.2f} to {a[1]:.2f} deg, "
+            f"pitch {p[0]:.2f} to {p[1]:.2f} deg, kinds: {', '.join(kinds)})"
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class BifurcationDiagram:
+    """The pitch bifurcation diagram of one set of curves.
+
+    Attributes
+    ----------
+    curves : AeroCurves
+    branches : tuple of EquilibriumBranch
+        Split at folds and wherever the pitch leaves ``pitch_range``.
+    folds : tuple of FoldPoint
+    hopfs : tuple of HopfPoint
+    pitch_range : (float, float)
+        Pitch window (rad) the diagram was restricted to (infinite if none).
+    """
+
+    curves: AeroCurves
+    branches: tuple
+    folds: tuple
+    hopfs: tuple
+    pitch_range: tuple
+
+    def __repr__(self) -> str:
+        lines = [f"BifurcationDiagram({len(self.branches)} branches, {len(self.folds)} folds, "
+                 f"{len(self.hopfs)} Hopf points)"]
+        lines += [f"  {b!r}" for b in self.branches]
+        lines += [f"  {f!r}" for f in self.folds]
+        lines += [f"  {h!r}" for h in self.hopfs]
+        return "\n".join(lines)
+
+
+def _refine_roots(func, grid, values):
+    """Roots of ``func`` bracketed by sign changes of ``values`` on ``grid``, refined by brentq."""
+    roots = [grid[i] for i in np.flatnonzero(values == 0)]
+    for i in np.flatnonzero(values[:-1] * values[1:] < 0):
+        roots.append(brentq(lambda a: float(func(a)), grid[i], grid[i + 1], xtol=1e-15, rtol=4 * np.finfo(float).eps))
+    return np.array(sorted(roots))
+
+
+def _check_pitch_range(pitch_range):
+    if pitch_range is None:
+        return (-np.inf, np.inf)
+    lo, hi = (float(p) for p in pitch_range)
+    if np.isnan(lo) or np.isnan(hi) or not lo < hi:
+        raise ValueError(f"pitch_range must be (low, high) in radians with low < high, got {pitch_range}")
+    if max(abs(lo), abs(hi)) > 2 * np.pi and np.isfinite(lo) and np.isfinite(hi):
+        raise ValueError(
+            f"pitch_range {pitch_range} exceeds a full turn: were degrees passed where radians "
+            "are expected? Use numpy.deg2rad."
+        )
+    return (lo, hi)
+
+
+def bifurcation_diagram(curves: AeroCurves, pitch_range=None, *, samples: int = _SAMPLES) -> BifurcationDiagram:
+    """All equilibrium branches over pitch, with folds and Hopf points (supplement §6.1-6.2).
+
+    Parameters
+    ----------
+    curves : AeroCurves
+    pitch_range : (float, float), optional
+        Keep only equilibria whose pitch lies in this window (rad).
+    samples : int
+        Points in alpha across the valid range (the folds and Hopf points are
+        located exactly, whatever the sampling).
+
+    Returns
+    -------
+    BifurcationDiagram
+        Folds are the zeros of d(theta)/d(alpha) (:func:`pitch_slope`), Hopf
+        points the zeros of C_L' + 3 C_D with positive determinant, both
+        refined with Brent's method to ~1e-15 in alpha.
+    """
+    prange = _check_pitch_range(pitch_range)
+    if int(samples) < 3:
+        raise ValueError(f"samples must be at least 3, got {samples}")
+    lo, hi = curves.alpha_range
+    lo, hi = max(lo, -np.pi), min(hi, np.pi)
+    grid = np.linspace(lo, hi, int(samples))
+
+    slope = pitch_slope(curves, grid)
+    fold_alpha = _refine_roots(lambda a: pitch_slope(curves, a), grid, slope)
+    fold_alpha = fold_alpha[(fold_alpha > lo) & (fold_alpha < hi)]
+    tf = _trace_factor(curves, grid)
+    hopf_alpha = _refine_roots(lambda a: _trace_factor(curves, a), grid, tf)
+
+    # sample points plus the exact folds (each fold ends one branch and starts the next)
+    alpha = np.unique(np.concatenate([grid, fold_alpha]))
+    pitch, gamma, v = equilibrium_state(curves, alpha)
+    tr, det = trace_determinant(curves, alpha)
+
+    folds = []
+    for a in fold_alpha:
+        p, g, vv = (float(x) for x in equilibrium_state(curves, a))
+        h = 1e-6 * max(1.0, abs(a))
+        curv = (float(pitch_slope(curves, min(a + h, hi))) - float(pitch_slope(curves, max(a - h, lo)))) / (
+            min(a + h, hi) - max(a - h, lo)
+        )
+        if prange[0] <= p <= prange[1]:
+            folds.append(FoldPoint(pitch=p, gamma=g, alpha=float(a), v=vv, curvature=curv))
+    hopfs = []
+    for a in hopf_alpha:
+        t_h, d_h = (float(x) for x in trace_determinant(curves, a))
+        if d_h <= 0:
+            continue  # a neutral saddle, not a Hopf point
+        p, g, vv = (float(x) for x in equilibrium_state(curves, a))
+        if prange[0] <= p <= prange[1]:
+            hopfs.append(HopfPoint(pitch=p, gamma=g, alpha=float(a), v=vv, omega=float(np.sqrt(d_h))))
+
+    # split at folds and at gaps where the pitch leaves the window
+    inside = (pitch >= prange[0]) & (pitch <= prange[1]) & np.isfinite(pitch)
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], inside.astype(int), [0]])))
+    fold_idx = np.searchsorted(alpha, fold_alpha)
+    branches = []
+    for s, e in zip(edges[::2], edges[1::2]):  # runs [s, e) inside the window
+        cuts = fold_idx[(fold_idx > s) & (fold_idx < e - 1)]
+        bounds = np.concatenate([[s], cuts, [e - 1]])
+        for b0, b1 in zip(bounds[:-1], bounds[1:]):  # a fold point belongs to both branches
+            if b1 > b0:
+                branches.append(_branch(alpha, pitch, gamma, v, tr, det, slice(b0, b1 + 1)))
+    return BifurcationDiagram(
+        curves=curves,
+        branches=tuple(branches),
+        folds=tuple(folds),
+        hopfs=tuple(hopfs),
+        pitch_range=prange,
+    )
+
+
+def _branch(alpha, pitch, gamma, v, tr, det, sl) -> EquilibriumBranch:
+    t, d = tr[sl], det[sl]
+    kind = classify(t, d)
+    return EquilibriumBranch(
+        alpha=alpha[sl],
+        pitch=pitch[sl],
+        gamma=gamma[sl],
+        v=v[sl],
+        trace=t,
+        determinant=d,
+        eigenvalues=_eigenvalues(t, d),
+        kind=np.atleast_1d(kind),
+    )

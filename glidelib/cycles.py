@@ -1,0 +1,612 @@
+r"""Limit cycles of a glider at fixed pitch, continued in pitch from a Hopf point (supplement §6.2).
+
+A periodic orbit of the polar equations (main text 2.7-2.8) is computed as
+the solution of a boundary-value problem, not by waiting for a trajectory to
+settle, so stable and unstable cycles are found alike.  With the period
+:math:`T` scaled out, :math:`s = 2\pi t/T`, the orbit
+:math:`x(s) = (\gamma(s), \hat v(s))` solves
+
+.. math::
+
+    \frac{dx}{ds} = \frac{T}{2\pi}\, f(x; \theta), \qquad x(s + 2\pi) = x(s),
+
+discretised by Fourier spectral collocation at :math:`N` equally spaced
+points (exponentially accurate for a smooth periodic orbit), with Doedel's
+integral phase condition :math:`\int \langle x, \tilde x'\rangle ds = 0`
+against the previous orbit :math:`\tilde x`.  The branch is followed by
+pseudo-arclength continuation in :math:`(x, T, \theta)`, started from the
+normal-form prediction of :func:`glidelib.hopf_analysis`, so that it can pass
+folds of cycles.  It stops when the orbit reaches the edge of the valid
+angle-of-attack range, shrinks back to a Hopf point, its period grows
+without bound, or the requested number of cycles is reached; the reason is
+recorded.
+
+For a planar flow the Floquet multipliers are exactly
+:math:`\mu_1 = 1` and :math:`\mu_2 = \exp\int_0^T \operatorname{tr} J\,dt`
+(Liouville's formula); :func:`monodromy` checks this against the variational
+equations integrated with :func:`scipy.integrate.solve_ivp`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .bifurcation import HopfPoint
+from .curves import AeroCurves
+from .hopf import HopfAnalysis, hopf_analysis
+
+__all__ = [
+    "LimitCycle",
+    "LimitCycleBranch",
+    "backward_integration_cycle",
+    "limit_cycle_branch",
+    "monodromy",
+    "periodic_orbit",
+]
+
+
+# ----------------------------------------------------------------------------- the field
+def _field(curves: AeroCurves, pitch, gamma, v):
+    """f, df/dx (N, 2, 2) and df/dpitch of the polar equations, extrapolating the curves."""
+    alpha = gamma + pitch
+    cl = curves.cl(alpha, outside="extrapolate")
+    dcl = curves.cl(alpha, 1, outside="extrapolate")
+    cd = curves.cd(alpha, outside="extrapolate")
+    dcd = curves.cd(alpha, 1, outside="extrapolate")
+    c, s = np.cos(gamma), np.sin(gamma)
+    f = np.array([-v * cl + c / v, -(v**2) * cd + s])
+    jac = np.empty(gamma.shape + (2, 2))
+    jac[..., 0, 0] = -v * dcl - s / v
+    jac[..., 0, 1] = -cl - c / v**2
+    jac[..., 1, 0] = -(v**2) * dcd + c
+    jac[..., 1, 1] = -2.0 * v * cd
+    dpitch = np.array([-v * dcl, -(v**2) * dcd])
+    return f, jac, dpitch
+
+
+def _diff_matrix(n: int) -> np.ndarray:
+    """Fourier spectral differentiation matrix on n (even) equispaced points of [0, 2 pi)."""
+    k = np.arange(n)
+    diff = k[:, None] - k[None, :]
+    with np.errstate(divide="ignore"):
+        d = 0.5 * (-1.0) ** diff / np.tan(diff * np.pi / n)
+    d[k, k] = 0.0
+    return d
+
+
+def _resample(values: np.ndarray, n_new: int) -> np.ndarray:
+    """Trigonometric interpolation of periodic samples (last axis) onto n_new points."""
+    n = values.shape[-1]
+    c = np.fft.rfft(values, axis=-1)
+    out = np.zeros(values.shape[:-1] + (n_new // 2 + 1,), dtype=complex)
+    m = min(c.shape[-1], out.shape[-1])
+    out[..., :m] = c[..., :m]
+    if n % 2 == 0 and m == c.shape[-1] and n_new > n:
+        out[..., m - 1] *= 0.5  # split the Nyquist mode
+    return np.fft.irfft(out, n_new, axis=-1) * (n_new / n)
+
+
+def _spectral_tail(values: np.ndarray) -> float:
+    """Relative size of the upper quarter of the Fourier spectrum: small when the orbit is resolved."""
+    c = np.abs(np.fft.rfft(values - values.mean(axis=-1, keepdims=True), axis=-1))
+    m = c.shape[-1]
+    return float(c[..., 3 * m // 4 :].max() / max(c.max(), 1e-300))
+
+
+# ----------------------------------------------------------------------------- results
+@dataclass(frozen=True, eq=False)
+class LimitCycle:
+    r"""One periodic orbit at fixed pitch.
+
+    Attributes
+    ----------
+    pitch : float
+        Pitch (rad).
+    period : float
+        Period in rescaled time.
+    gamma_min, gamma_max : float
+        Extremes of the glide angle on the orbit (rad), from the trigonometric interpolant.
+    t, gamma, v : ndarray
+        The orbit sampled at the collocation points over one period.
+    floquet_multipliers : ndarray (2,)
+        (1, exp(integral of tr J over a period)); see :func:`monodromy`.
+    stable : bool
+        True if the non-trivial multiplier lies inside the unit circle.
+    residual : float
+        Largest collocation residual |dx/dt - f| at the solution.
+    """
+
+    pitch: float
+    period: float
+    gamma_min: float
+    gamma_max: float
+    t: np.ndarray = field(repr=False)
+    gamma: np.ndarray = field(repr=False)
+    v: np.ndarray = field(repr=False)
+    floquet_multipliers: np.ndarray
+    stable: bool
+    residual: float
+
+    @property
+    def gamma_amplitude(self) -> float:
+        """Half the glide-angle range, (gamma_max - gamma_min)/2 (compare (6.43))."""
+        return 0.5 * (self.gamma_max - self.gamma_min)
+
+    @property
+    def pitch_deg(self) -> float:
+        return float(np.rad2deg(self.pitch))
+
+    def alpha_extremes(self) -> tuple[float, float]:
+        """Smallest and largest angle of attack on the orbit (rad)."""
+        return self.gamma_min + self.pitch, self.gamma_max + self.pitch
+
+    def state(self, n: int = 400):
+        """(t, gamma, v) on a fine grid of ``n`` points over one period (trigonometric interpolation)."""
+        g = _resample(self.gamma, n)
+        v = _resample(self.v, n)
+        return np.linspace(0.0, self.period, n, endpoint=False), g, v
+
+    def cartesian(self, n: int = 400):
+        """(vx, vz) on a fine grid: vx = v cos gamma, vz = -v sin gamma."""
+        _, g, v = self.state(n)
+        return v * np.cos(g), -v * np.sin(g)
+
+    def __repr__(self) -> str:
+        return (
+            f"LimitCycle({'stable' if self.stable else 'unstable'}: pitch {self.pitch_deg:.4f} deg, "
+            f"period {self.period:.5g}, gamma {np.rad2deg(self.gamma_min):.3f} to "
+            f"{np.rad2deg(self.gamma_max):.3f} deg, multiplier {self.floquet_multipliers[1]:.4g})"
+        )
+
+
+@dataclass(frozen=True, eq=False)
+class LimitCycleBranch:
+    """A branch of limit cycles continued in pitch from a Hopf point.
+
+    Attributes
+    ----------
+    cycles : tuple of LimitCycle
+        In the order of continuation, starting next to the Hopf point.
+    hopf : HopfAnalysis
+        The normal form the branch started from.
+    reason : str
+        Why the continuation stopped, in words.
+    """
+
+    cycles: tuple
+    hopf: HopfAnalysis
+    reason: str
+
+    @property
+    def pitch(self) -> np.ndarray:
+        return np.array([c.pitch for c in self.cycles])
+
+    @property
+    def period(self) -> np.ndarray:
+        return np.array([c.period for c in self.cycles])
+
+    @property
+    def gamma_min(self) -> np.ndarray:
+        return np.array([c.gamma_min for c in self.cycles])
+
+    @property
+    def gamma_max(self) -> np.ndarray:
+        return np.array([c.gamma_max for c in self.cycles])
+
+    @property
+    def gamma_amplitude(self) -> np.ndarray:
+        return 0.5 * (self.gamma_max - self.gamma_min)
+
+    @property
+    def stable(self) -> np.ndarray:
+        return np.array([c.stable for c in self.cycles])
+
+    def __len__(self) -> int:
+        return len(self.cycles)
+
+    def __repr__(self) -> str:
+        if not self.cycles:
+            return f"LimitCycleBranch(no cycles; stopped: {self.reason})"
+        p = np.rad2deg(self.pitch)
+        amp = np.rad2deg(self.gamma_amplitude)
+        ns = int(self.stable.sum())
+        return (
+            f"LimitCycleBranch({len(self.cycles)} cycles ({ns} stable, {len(self.cycles) - ns} unstable), "
+            f"pitch {p.min():.4f} to {p.max():.4f} deg, period {self.period.min():.4g} to "
+            f"{self.period.max():.4g}, glide-angle amplitude up to {amp.max():.3f} deg; stopped: {self.reason})"
+        )
+
+
+# ----------------------------------------------------------------------------- collocation
+class _Collocation:
+    """Residual and Jacobian of the periodic BVP on n collocation points."""
+
+    def __init__(self, curves: AeroCurves, n: int):
+        if n % 2 or n < 8:
+            raise ValueError(f"the number of collocation points must be even and >= 8, got {n}")
+        self.curves = curves
+        self.n = n
+        self.d = _diff_matrix(n)
+
+    def unpack(self, x):
+        n = self.n
+        return x[:n], x[n : 2 * n], x[2 * n], x[2 * n + 1]
+
+    def residual_jacobian(self, x, ref_dot):
+        """Residual (2n + 1) and Jacobian (2n + 1, 2n + 2) of collocation plus phase condition."""
+        n = self.n
+        gamma, v, period, pitch = self.unpack(x)
+        f, jac, dp = _field(self.curves, pitch, gamma, v)
+        s = period / (2 * np.pi)
+        res = np.empty(2 * n + 1)
+        res[:n] = self.d @ gamma - s * f[0]
+        res[n : 2 * n] = self.d @ v - s * f[1]
+        res[2 * n] = (gamma @ ref_dot[0] + v @ ref_dot[1]) / n
+        j = np.zeros((2 * n + 1, 2 * n + 2))
+        idx = np.arange(n)
+        j[:n, :n] = self.d
+        j[n : 2 * n, n : 2 * n] = self.d
+        j[idx, idx] -= s * jac[:, 0, 0]
+        j[idx, n + idx] -= s * jac[:, 0, 1]
+        j[n + idx, idx] -= s * jac[:, 1, 0]
+        j[n + idx, n + idx] -= s * jac[:, 1, 1]
+        j[:n, 2 * n] = -f[0] / (2 * np.pi)
+        j[n : 2 * n, 2 * n] = -f[1] / (2 * np.pi)
+        j[:n, 2 * n + 1] = -s * dp[0]
+        j[n : 2 * n, 2 * n + 1] = -s * dp[1]
+        j[2 * n, :n] = ref_dot[0] / n
+        j[2 * n, n : 2 * n] = ref_dot[1] / n
+        return res, j
+
+    def ref_derivative(self, x):
+        gamma, v, _, _ = self.unpack(x)
+        return np.array([self.d @ gamma, self.d @ v])
+
+    def newton(self, x0, ref_dot, extra_row=None, extra_rhs=None, tol=1e-11, max_iter=12):
+        """Newton's method on the collocation system closed by one extra linear equation.
+
+        ``extra_row @ x = extra_rhs``: fixes the pitch (natural parameter) or
+        the pseudo-arclength.
+        """
+        x = x0.copy()
+        for it in range(1, max_iter + 1):
+            res, j = self.residual_jacobian(x, ref_dot)
+            full_res = np.append(res, extra_row @ x - extra_rhs)
+            full_j = np.vstack([j, extra_row])
+            try:
+                dx = np.linalg.solve(full_j, -full_res)
+            except np.linalg.LinAlgError:
+                return x, False, it
+            x = x + dx
+            if not np.all(np.isfinite(x)) or np.any(x[self.n : 2 * self.n] <= 0):
+                return x, False, it
+            if np.max(np.abs(dx)) < tol * (1 + np.max(np.abs(x[: 2 * self.n]))):
+                return x, True, it
+        res, _ = self.residual_jacobian(x, ref_dot)
+        return x, bool(np.max(np.abs(res)) < 1e-9), max_iter
+
+    def tangent(self, x, ref_dot, previous):
+        """Unit tangent of the solution branch, oriented along ``previous``."""
+        _, j = self.residual_jacobian(x, ref_dot)
+        full = np.vstack([j, previous])
+        rhs = np.zeros(2 * self.n + 2)
+        rhs[-1] = 1.0
+        t = np.linalg.solve(full, rhs)
+        t /= np.linalg.norm(t)
+        if t @ previous < 0:
+            t = -t
+        return t
+
+    def cycle(self, x) -> LimitCycle:
+        n = self.n
+        gamma, v, period, pitch = self.unpack(x)
+        f, jac, _ = _field(self.curves, pitch, gamma, v)
+        s = period / (2 * np.pi)
+        residual = float(max(np.max(np.abs(self.d @ gamma - s * f[0])), np.max(np.abs(self.d @ v - s * f[1]))) / s)
+        # Liouville: the non-trivial multiplier is exp of the integral of the divergence
+        trace_mean = float(np.mean(jac[:, 0, 0] + jac[:, 1, 1]))  # spectrally accurate periodic quadrature
+        mult = np.array([1.0, np.exp(period * trace_mean)])
+        fine = _resample(gamma, 16 * n)
+        return LimitCycle(
+            pitch=float(pitch),
+            period=float(period),
+            gamma_min=float(fine.min()),
+            gamma_max=float(fine.max()),
+            t=np.linspace(0.0, period, n, endpoint=False),
+            gamma=gamma.copy(),
+            v=v.copy(),
+            floquet_multipliers=mult,
+            stable=bool(abs(mult[1]) < 1.0),
+            residual=residual,
+        )
+
+
+def _initial_guess(hop: HopfAnalysis, pitch: float, n: int) -> np.ndarray:
+    """Normal-form prediction of the orbit at ``pitch`` on the collocation grid."""
+    _, g, v = hop.predicted_orbit(pitch, n)
+    return np.concatenate([g, v, [hop.period, pitch]])
+
+
+def periodic_orbit(curves: AeroCurves, pitch: float, guess, *, n: int = 64, tol: float = 1e-11) -> LimitCycle:
+    """A periodic orbit at fixed ``pitch`` by Newton's method from a rough guess.
+
+    Parameters
+    ----------
+    curves : AeroCurves
+    pitch : float
+        Pitch (rad), held fixed.
+    guess : LimitCycle or (t, gamma, v)
+        A rough orbit: samples over one period (``t[-1]`` is taken as a
+        period estimate ``t[-1] + t[1] - t[0]``), or a cycle to start from.
+    n : int
+        Collocation points (even).
+
+    Raises
+    ------
+    RuntimeError
+        If Newton's method does not converge (the guess is too far from a cycle).
+    """
+    if isinstance(guess, LimitCycle):
+        t, g, v, period = guess.t, guess.gamma, guess.v, guess.period
+    else:
+        t, g, v = (np.asarray(a, dtype=float) for a in guess)
+        period = float(t[-1] + (t[1] - t[0]) - t[0])
+    col = _Collocation(curves, n)
+    x0 = np.concatenate([_resample(np.asarray(g), n), _resample(np.asarray(v), n), [period, float(pitch)]])
+    ref_dot = col.ref_derivative(x0)
+    row = np.zeros(2 * n + 2)
+    row[-1] = 1.0
+    x, ok, _ = col.newton(x0, ref_dot, row, float(pitch), tol=tol, max_iter=30)
+    if not ok:
+        raise RuntimeError(
+            f"no periodic orbit found near the guess at pitch {np.rad2deg(pitch):.4f} deg "
+            "(Newton's method did not converge)"
+        )
+    return col.cycle(x)
+
+
+def limit_cycle_branch(
+    curves: AeroCurves,
+    hopf_point,
+    *,
+    max_cycles: int = 60,
+    start_amplitude: float = np.deg2rad(0.25),
+    step: float = 0.01,
+    max_step: float = 0.05,
+    max_pitch_step: float = np.deg2rad(0.1),
+    n: int = 64,
+    n_max: int = 512,
+    pitch_range=None,
+    period_limit: float = 20.0,
+) -> LimitCycleBranch:
+    """Continue the branch of limit cycles born at a Hopf point, in pitch (supplement §6.2).
+
+    Parameters
+    ----------
+    curves : AeroCurves
+    hopf_point : HopfPoint, HopfAnalysis or float
+        The Hopf point (or its angle of attack in rad).
+    max_cycles : int
+        Stop after this many orbits.
+    start_amplitude : float
+        Glide-angle amplitude (rad) of the first orbit, placed by the normal-form
+        prediction (6.42)-(6.43) and then solved exactly.
+    step, max_step : float
+        Initial and largest pseudo-arclength step (in a norm mixing rad and
+        rescaled speed; adapted to Newton's convergence).
+    max_pitch_step : float
+        Largest pitch change between successive orbits (rad).
+    n, n_max : int
+        Collocation points at the start, and the most allowed (doubled
+        automatically when the orbit's Fourier spectrum is not resolved).
+    pitch_range : (float, float), optional
+        Stop when the pitch leaves this window (rad).
+    period_limit : float
+        Stop when the period exceeds this multiple of 2 pi/omega (the branch
+        is then approaching a homoclinic orbit of a saddle).
+
+    Returns
+    -------
+    LimitCycleBranch
+        ``cycles`` (each with pitch, period, gamma_min, gamma_max, the orbit,
+        floquet_multipliers and stable) and ``reason``.
+    """
+    hop = hopf_point if isinstance(hopf_point, HopfAnalysis) else hopf_analysis(curves, hopf_point)
+    if int(max_cycles) < 1:
+        raise ValueError(f"max_cycles must be at least 1, got {max_cycles}")
+    prange = (-np.inf, np.inf) if pitch_range is None else tuple(float(p) for p in pitch_range)
+    lo, hi = curves.alpha_range
+    amp_per_radius = abs(hop.basis[0, 0])
+    # first orbit: at the pitch where (6.43) predicts the requested amplitude
+    dpitch = (start_amplitude / amp_per_radius) ** 2 / abs(hop.d / hop.a)
+    pitch0 = hop.pitch + hop.cycle_side * dpitch
+    col = _Collocation(curves, n)
+    x = _initial_guess(hop, pitch0, n)
+    fix_pitch = np.zeros(2 * n + 2)
+    fix_pitch[-1] = 1.0
+    ref_dot = col.ref_derivative(x)
+    x, ok, _ = col.newton(x, ref_dot, fix_pitch, pitch0, max_iter=30)
+    if not ok:
+        return LimitCycleBranch((), hop, f"Newton's method found no cycle near the Hopf prediction at pitch "
+                                f"{np.rad2deg(pitch0):.4f} deg (the normal form may not hold this far out)")
+    first = col.cycle(x)
+    a_lo, a_hi = first.alpha_extremes()
+    if a_lo < lo or a_hi > hi:
+        return LimitCycleBranch((), hop, "the first cycle already leaves the valid angle-of-attack range")
+    cycles = [first]
+    weights = _weights(n, hop.period)
+    tangent = col.tangent(x, col.ref_derivative(x), weights * _direction(n, hop.cycle_side))
+    ds = float(step)
+    reason = f"reached max_cycles = {max_cycles}"
+    shrink = 0
+    while len(cycles) < max_cycles:
+        # keep the pitch change per step bounded
+        if abs(tangent[-1]) * ds > max_pitch_step:
+            ds = max_pitch_step / abs(tangent[-1])
+        pred = x + ds * tangent
+        ref_dot = col.ref_derivative(x)
+        row = weights * tangent
+        xn, ok, iters = col.newton(pred, ref_dot, row, row @ pred)
+        if not ok:
+            ds *= 0.5
+            if ds < 1e-6:
+                reason = (f"continuation failed to converge beyond pitch {np.rad2deg(x[-1]):.4f} deg "
+                          "(step size underflow)")
+                break
+            continue
+        cyc = col.cycle(xn)
+        a_lo, a_hi = cyc.alpha_extremes()
+        if a_lo < lo or a_hi > hi:
+            # home in on the edge of the data before stopping
+            if shrink < 8:
+                ds *= 0.5
+                shrink += 1
+                continue
+            edge = "lower" if a_lo < lo else "upper"
+            a_edge = a_lo if a_lo < lo else a_hi
+            reason = (f"left the valid angle-of-attack range: beyond pitch {np.rad2deg(x[-1]):.4f} deg the "
+                      f"orbit reaches alpha {np.rad2deg(a_edge):.3f} deg, past the {edge} end of the data "
+                      f"({np.rad2deg(lo if edge == 'lower' else hi):.3f} deg)")
+            break
+        shrink = 0
+        if not prange[0] <= cyc.pitch <= prange[1]:
+            reason = f"left the pitch range at pitch {cyc.pitch_deg:.4f} deg"
+            break
+        if cyc.period > period_limit * hop.period:
+            reason = (f"the period grew past {period_limit:g} times 2 pi/omega ({cyc.period:.4g}) at pitch "
+                      f"{cyc.pitch_deg:.4f} deg: the cycle is approaching a homoclinic orbit")
+            break
+        if cyc.gamma_amplitude < 0.5 * start_amplitude and len(cycles) > 3:
+            reason = f"the cycle shrank back to an equilibrium (a Hopf point) near pitch {cyc.pitch_deg:.4f} deg"
+            cycles.append(cyc)
+            break
+        tail = _spectral_tail(np.array([cyc.gamma, cyc.v]))
+        if tail > 1e-10:
+            if 2 * col.n > n_max:
+                reason = (f"the orbit at pitch {cyc.pitch_deg:.4f} deg needs more than {n_max} collocation points "
+                          "(it is developing sharp corners, e.g. near a homoclinic orbit)")
+                break
+            n2 = 2 * col.n
+            x = _refine(x, col.n, n2)
+            tangent = _refine(tangent, col.n, n2)
+            col = _Collocation(curves, n2)
+            weights = _weights(n2, hop.period)
+            tangent /= np.linalg.norm(tangent)
+            continue
+        cycles.append(cyc)
+        new_t = col.tangent(xn, col.ref_derivative(xn), weights * tangent)
+        x, tangent = xn, new_t
+        if iters <= 3:
+            ds = min(ds * 1.4, max_step)
+        elif iters > 6:
+            ds *= 0.6
+    return LimitCycleBranch(tuple(cycles), hop, reason)
+
+
+def _weights(n: int, period_scale: float) -> np.ndarray:
+    """Weights of the pseudo-arclength norm: orbit values as an RMS, period relative to 2 pi/omega."""
+    w = np.full(2 * n + 2, 1.0 / n)
+    w[2 * n] = 1.0 / period_scale**2
+    w[2 * n + 1] = 1.0
+    return w
+
+
+def _direction(n: int, side: int) -> np.ndarray:
+    d = np.zeros(2 * n + 2)
+    d[-1] = float(side)
+    return d
+
+
+def _refine(x: np.ndarray, n: int, n2: int) -> np.ndarray:
+    return np.concatenate([_resample(x[:n], n2), _resample(x[n : 2 * n], n2), x[2 * n :]])
+
+
+# ----------------------------------------------------------------------------- checks and the baseline
+def monodromy(curves: AeroCurves, cycle: LimitCycle, rtol: float = 1e-11, atol: float = 1e-12):
+    """Integrate the orbit and its variational equations over one period with solve_ivp (DOP853).
+
+    An independent check that ``cycle`` is a true periodic orbit and of its
+    Floquet multipliers.
+
+    Returns
+    -------
+    (float, ndarray)
+        The return error |x(T) - x(0)| and the eigenvalues of the monodromy matrix.
+    """
+    pitch = cycle.pitch
+
+    def rhs(_, y):
+        g, v = y[0], y[1]
+        f, jac, _ = _field(curves, pitch, np.array([g]), np.array([v]))
+        m = y[2:].reshape(2, 2)
+        return np.concatenate([f[:, 0], (jac[0] @ m).ravel()])
+
+    y0 = np.array([cycle.gamma[0], cycle.v[0], 1.0, 0.0, 0.0, 1.0])
+    sol = solve_ivp(rhs, (0.0, cycle.period), y0, method="DOP853", rtol=rtol, atol=atol)
+    y = sol.y[:, -1]
+    err = float(np.hypot(y[0] - y0[0], y[1] - y0[1]))
+    ev = np.linalg.eigvals(y[2:].reshape(2, 2))
+    return err, ev[np.argsort(-np.abs(ev - 1.0))[::-1]]
+
+
+@dataclass(frozen=True)
+class BruteForceCycle:
+    """Glide-angle extremes after a long backward (or forward) integration: the 2017 method."""
+
+    pitch: float
+    gamma_min: float
+    gamma_max: float
+    duration: float
+
+    @property
+    def gamma_amplitude(self) -> float:
+        return 0.5 * (self.gamma_max - self.gamma_min)
+
+    def __repr__(self) -> str:
+        return (
+            f"BruteForceCycle(pitch {np.rad2deg(self.pitch):.4f} deg, gamma {np.rad2deg(self.gamma_min):.3f} "
+            f"to {np.rad2deg(self.gamma_max):.3f} deg after {self.duration:g} time units)"
+        )
+
+
+def backward_integration_cycle(
+    curves: AeroCurves,
+    pitch: float,
+    start,
+    *,
+    duration: float = 150.0,
+    backward: bool = True,
+    tail: float = 0.2,
+    rtol: float = 1e-10,
+    atol: float = 1e-12,
+) -> BruteForceCycle:
+    """The brute-force way to find a cycle: integrate for a long time and read off gamma's extremes.
+
+    Backward in time an unstable cycle attracts, so integrating backward
+    from near the equilibrium for ``duration`` time units (150 in the 2017
+    analysis) approaches it, if it is slow enough to converge; the extremes
+    are taken over the last ``tail`` fraction of the run. Used as the
+    baseline of ``benchmarks/bench_hopf.py`` and for the comparison with the
+    2017 result.
+
+    Parameters
+    ----------
+    start : (float, float)
+        Initial (gamma, v), e.g. just off the equilibrium.
+    """
+    sign = -1.0 if backward else 1.0
+
+    def rhs(_, y):
+        g = np.array([y[0]])
+        f, _, _ = _field(curves, pitch, g, np.array([y[1]]))
+        return sign * f[:, 0]
+
+    t_eval = np.linspace((1 - tail) * duration, duration, 2000)
+    sol = solve_ivp(rhs, (0.0, duration), np.asarray(start, float), method="DOP853", rtol=rtol, atol=atol,
+                    t_eval=t_eval)
+    g = sol.y[0]
+    return BruteForceCycle(pitch=float(pitch), gamma_min=float(g.min()), gamma_max=float(g.max()),
+                           duration=float(duration))
