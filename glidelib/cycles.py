@@ -89,6 +89,37 @@ def _resample(values: np.ndarray, n_new: int) -> np.ndarray:
     return np.fft.irfft(out, n_new, axis=-1) * (n_new / n)
 
 
+def _trig_extremes(values: np.ndarray) -> tuple[float, float]:
+    """Minimum and maximum of the trigonometric interpolant of periodic samples, to ~1e-14.
+
+    Located on a 16x finer grid, then polished by Newton's method on the
+    derivative of the Fourier series.
+    """
+    n = values.size
+    c = np.fft.rfft(values) / n
+    k = np.arange(c.size)
+    wk = np.where((k == 0) | ((n % 2 == 0) & (k == n // 2)), 1.0, 2.0)
+    fine = _resample(values, 16 * n)
+    s_fine = np.linspace(0.0, 2 * np.pi, 16 * n, endpoint=False)
+    out = []
+    for i in (int(np.argmin(fine)), int(np.argmax(fine))):
+        s = s_fine[i]
+        for _ in range(8):
+            e = np.exp(1j * k * s)
+            d1 = np.sum(wk * np.real(1j * k * c * e))
+            d2 = np.sum(wk * np.real(-(k**2) * c * e))
+            if d2 == 0:
+                break
+            step = d1 / d2
+            s -= step
+            if abs(step) < 1e-15:
+                break
+        val = float(np.sum(wk * np.real(c * np.exp(1j * k * s))))
+        # keep the grid value if Newton wandered off to another extremum
+        out.append(val if abs(val - fine[i]) < 1e-3 * (np.ptp(fine) + 1e-300) else float(fine[i]))
+    return out[0], out[1]
+
+
 def _spectral_tail(values: np.ndarray) -> float:
     """Relative size of the upper quarter of the Fourier spectrum: small when the orbit is resolved."""
     c = np.abs(np.fft.rfft(values - values.mean(axis=-1, keepdims=True), axis=-1))
@@ -309,12 +340,12 @@ class _Collocation:
         # Liouville: the non-trivial multiplier is exp of the integral of the divergence
         trace_mean = float(np.mean(jac[:, 0, 0] + jac[:, 1, 1]))  # spectrally accurate periodic quadrature
         mult = np.array([1.0, np.exp(period * trace_mean)])
-        fine = _resample(gamma, 16 * n)
+        g_min, g_max = _trig_extremes(gamma)
         return LimitCycle(
             pitch=float(pitch),
             period=float(period),
-            gamma_min=float(fine.min()),
-            gamma_max=float(fine.max()),
+            gamma_min=g_min,
+            gamma_max=g_max,
             t=np.linspace(0.0, period, n, endpoint=False),
             gamma=gamma.copy(),
             v=v.copy(),
@@ -380,7 +411,7 @@ def limit_cycle_branch(
     n: int = 64,
     n_max: int = 512,
     pitch_range=None,
-    period_limit: float = 20.0,
+    period_limit: float = 10.0,
 ) -> LimitCycleBranch:
     """Continue the branch of limit cycles born at a Hopf point, in pitch (supplement §6.2).
 
@@ -580,6 +611,7 @@ def backward_integration_cycle(
     duration: float = 150.0,
     backward: bool = True,
     tail: float = 0.2,
+    samples: int = 20000,
     rtol: float = 1e-10,
     atol: float = 1e-12,
 ) -> BruteForceCycle:
@@ -588,7 +620,8 @@ def backward_integration_cycle(
     Backward in time an unstable cycle attracts, so integrating backward
     from near the equilibrium for ``duration`` time units (150 in the 2017
     analysis) approaches it, if it is slow enough to converge; the extremes
-    are taken over the last ``tail`` fraction of the run. Used as the
+    are taken over the last ``tail`` fraction of the run, sampled at
+    ``samples`` times (dense output). Used as the
     baseline of ``benchmarks/bench_hopf.py`` and for the comparison with the
     2017 result.
 
@@ -604,7 +637,7 @@ def backward_integration_cycle(
         f, _, _ = _field(curves, pitch, g, np.array([y[1]]))
         return sign * f[:, 0]
 
-    t_eval = np.linspace((1 - tail) * duration, duration, 2000)
+    t_eval = np.linspace((1 - tail) * duration, duration, int(samples))
     sol = solve_ivp(rhs, (0.0, duration), np.asarray(start, float), method="DOP853", rtol=rtol, atol=atol,
                     t_eval=t_eval)
     g = sol.y[0]

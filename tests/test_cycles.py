@@ -1,0 +1,110 @@
+"""Limit cycles as BVP solutions: checked by integration, Floquet multipliers, normal form and brute force."""
+
+from functools import lru_cache
+
+import numpy as np
+import pytest
+
+import glidelib as gl
+from glidelib.bifurcation import bifurcation_diagram
+from glidelib.cycles import backward_integration_cycle, limit_cycle_branch, monodromy, periodic_orbit
+from glidelib.hopf import hopf_analysis
+
+
+def hopf_curves(c2=0.0, alpha_range=(0.1, 0.9)):
+    """Polynomial curves with a Hopf point at alpha = 0.5 rad: C_L' = -0.9 = -3 C_D there."""
+    return gl.AeroCurves.from_polynomials([1.0, -0.9, c2], [0.3, 0.5, 1.0], alpha0=0.5, alpha_range=alpha_range)
+
+
+@lru_cache(maxsize=None)
+def branch(c2, max_cycles=80):
+    curves = hopf_curves(c2)
+    return curves, limit_cycle_branch(curves, bifurcation_diagram(curves).hopfs[0], max_cycles=max_cycles)
+
+
+@pytest.mark.parametrize("c2", [-2.0, 0.0])
+def test_cycles_are_true_periodic_orbits_with_correct_multipliers(c2):
+    curves, br = branch(c2)
+    assert len(br) >= 50
+    for cyc in (br.cycles[0], br.cycles[len(br) // 2], br.cycles[-1]):
+        err, mult = monodromy(curves, cyc)
+        assert err < 1e-9
+        np.testing.assert_allclose(np.sort(np.abs(mult)), np.sort(np.abs(cyc.floquet_multipliers)), rtol=1e-6)
+        assert cyc.residual < 1e-8
+    # supercritical (c2 = 0) gives stable cycles, subcritical (c2 = -2) unstable ones
+    assert np.all(br.stable == (br.hopf.a < 0))
+    assert np.all(np.array([c.floquet_multipliers[1] for c in br.cycles]) < 1) == (br.hopf.a < 0)
+
+
+@pytest.mark.parametrize("c2", [-2.0, 0.0, 2.0])
+def test_branch_near_hopf_follows_normal_form(c2):
+    curves, br = branch(c2)
+    hop = br.hopf
+    dist = br.pitch - hop.pitch
+    # the cycles exist on the side of theta-bar given by -d/a
+    assert np.all(np.sign(dist) == hop.cycle_side)
+    near = np.abs(dist) < 2e-4
+    assert near.sum() >= 3
+    # amplitude ~ sqrt|theta - theta-bar|: fitted exponent 1/2, prefactor of (6.43)
+    slope = np.polyfit(np.log(np.abs(dist[near])), np.log(br.gamma_amplitude[near]), 1)[0]
+    assert slope == pytest.approx(0.5, abs=0.01)
+    np.testing.assert_allclose(br.gamma_amplitude[near], hop.gamma_amplitude(br.pitch[near]), rtol=2e-3)
+    # the period tends to 2 pi / omega as theta -> theta-bar (linearly in the distance)
+    np.testing.assert_allclose(br.period[near], hop.period, rtol=1e-2)
+    assert np.polyfit(dist[near], br.period[near], 2)[-1] == pytest.approx(hop.period, rel=1e-4)
+
+
+def test_orbit_found_again_from_perturbed_guess():
+    curves, br = branch(0.0)
+    cyc = br.cycles[40]
+    rng = np.random.default_rng(1)
+    t = cyc.t * 1.02
+    g = cyc.gamma + 0.01 * rng.standard_normal(cyc.gamma.size)
+    v = cyc.v * (1 + 0.01 * rng.standard_normal(cyc.v.size))
+    again = periodic_orbit(curves, cyc.pitch, (t, np.roll(g, 7), np.roll(v, 7)))
+    assert again.period == pytest.approx(cyc.period, rel=1e-10)
+    assert again.gamma_min == pytest.approx(cyc.gamma_min, abs=1e-10)
+    assert again.gamma_max == pytest.approx(cyc.gamma_max, abs=1e-10)
+    assert again.stable == cyc.stable
+    with pytest.raises(RuntimeError, match="no periodic orbit"):
+        periodic_orbit(curves, cyc.pitch, (t, g * 0 + 3.0, v * 0 + 0.01))
+
+
+def test_branch_stops_at_edge_of_valid_alpha_range():
+    curves = hopf_curves(0.0, alpha_range=(0.4, 0.6))
+    br = limit_cycle_branch(curves, bifurcation_diagram(curves).hopfs[0], max_cycles=500)
+    assert "angle-of-attack range" in br.reason and "lower end" in br.reason or "upper end" in br.reason
+    lo, hi = curves.alpha_range
+    a_lo = min(c.alpha_extremes()[0] for c in br.cycles)
+    a_hi = max(c.alpha_extremes()[1] for c in br.cycles)
+    assert lo <= a_lo and a_hi <= hi
+    # the last orbit touches the edge to within the final (halved) step
+    assert min(a_lo - lo, hi - a_hi) < 2e-3
+
+
+def test_stable_cycle_matches_forward_integration():
+    curves, br = branch(0.0)
+    cyc = br.cycles[30]
+    # a stable cycle attracts forward in time: brute force from near the equilibrium
+    eq = min(gl.equilibria(curves, cyc.pitch), key=lambda e: abs(e.gamma - br.hopf.gamma))
+    brute = backward_integration_cycle(curves, cyc.pitch, (eq.gamma + 0.01, eq.v), duration=400.0, backward=False)
+    assert brute.gamma_min == pytest.approx(cyc.gamma_min, abs=1e-6)
+    assert brute.gamma_max == pytest.approx(cyc.gamma_max, abs=1e-6)
+
+
+def test_unstable_cycle_matches_backward_integration():
+    curves, br = branch(-2.0)
+    cyc = br.cycles[60]  # multiplier about 2: backward integration converges within 400 time units
+    eq = min(gl.equilibria(curves, cyc.pitch), key=lambda e: abs(e.gamma - br.hopf.gamma))
+    brute = backward_integration_cycle(curves, cyc.pitch, (eq.gamma + 0.01, eq.v), duration=400.0)
+    assert brute.gamma_min == pytest.approx(cyc.gamma_min, abs=1e-6)
+    assert brute.gamma_max == pytest.approx(cyc.gamma_max, abs=1e-6)
+
+
+def test_bad_input():
+    curves = hopf_curves(0.0)
+    with pytest.raises(ValueError, match="max_cycles"):
+        limit_cycle_branch(curves, 0.5, max_cycles=0)
+    with pytest.raises(ValueError, match="not a Hopf point"):
+        limit_cycle_branch(curves, 0.3)
+    assert "LimitCycleBranch(" in repr(branch(0.0)[1])
