@@ -8,7 +8,9 @@ Angles are in radians and velocities are the rescaled (hat) quantities
 unless a name says otherwise.
 """
 
+from .bifurcation import BifurcationDiagram, EquilibriumBranch, FoldPoint, HopfPoint, bifurcation_diagram
 from .curves import AeroCurves
+from .cycles import LimitCycle, LimitCycleBranch, limit_cycle_branch, periodic_orbit
 from .equilibria import Equilibrium, classify, equilibria, equilibrium_at, tau_delta, trace_determinant
 from .errors import (
     DataFileError,
@@ -17,6 +19,7 @@ from .errors import (
     OutOfRangeError,
     UnknownGliderError,
 )
+from .hopf import HopfAnalysis, hopf_analysis
 from .gliders import Glider, gliders, load_glider
 from .model import (
     acceleration_magnitude,
@@ -32,6 +35,17 @@ from .scaling import GlideScales, epsilon, epsilon_from_wing_loading
 __version__ = "0.1.0"
 
 __all__ = [
+    "BifurcationDiagram",
+    "EquilibriumBranch",
+    "FoldPoint",
+    "HopfAnalysis",
+    "HopfPoint",
+    "LimitCycle",
+    "LimitCycleBranch",
+    "bifurcation_diagram",
+    "hopf_analysis",
+    "limit_cycle_branch",
+    "periodic_orbit",
     "AeroCurves",
     "DataFileError",
     "Equilibrium",

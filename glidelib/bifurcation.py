@@ -228,6 +228,18 @@ class BifurcationDiagram:
     hopfs: tuple
     pitch_range: tuple
 
+    def special_points_table(self, title: str = "") -> str:
+        """The folds and Hopf points as a plain-text table (pitch, gamma*, alpha* in degrees)."""
+        rows = [("fold", f) for f in self.folds] + [("Hopf", h) for h in self.hopfs]
+        rows.sort(key=lambda r: r[1].alpha)
+        lines = [title] if title else []
+        lines.append(f"{'point':6s} {'pitch (deg)':>12s} {'gamma* (deg)':>13s} {'alpha* (deg)':>13s}")
+        if not rows:
+            lines.append("  (no folds or Hopf points in the valid range)")
+        for kind, pt in rows:
+            lines.append(f"{kind:6s} {pt.pitch_deg:12.3f} {pt.gamma_deg:13.3f} {pt.alpha_deg:13.3f}")
+        return "\n".join(lines)
+
     def __repr__(self) -> str:
         lines = [f"BifurcationDiagram({len(self.branches)} branches, {len(self.folds)} folds, "
                  f"{len(self.hopfs)} Hopf points)"]

@@ -33,7 +33,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import _hopf_symbolic as sym
 from .bifurcation import HopfPoint
 from .curves import AeroCurves
 from .equilibria import equilibrium_jacobian, equilibrium_state, trace_determinant
@@ -49,7 +48,14 @@ __all__ = [
     "supplement_comparison",
 ]
 
-_NAMES = sym.DERIVATIVE_NAMES
+_NAMES = ("xx", "xy", "yy", "xxx", "xxy", "xyy", "yyy")
+
+
+def _sym():
+    """The SymPy derivation, imported on first use (keeps ``import glidelib`` light)."""
+    from . import _hopf_symbolic
+
+    return _hopf_symbolic
 
 
 def lyapunov_coefficient(omega, f1, f2) -> float:
@@ -194,6 +200,7 @@ def hopf_analysis(curves: AeroCurves, hopf_point) -> HopfAnalysis:
             "(take one from bifurcation_diagram(curves).hopfs)"
         )
     args = _curve_args(curves, alpha, omega)
+    sym = _sym()
     fn = sym.numeric_functions()
     f1 = {n: float(fn["f"][(0, n)](*args)) for n in _NAMES}
     f2 = {n: float(fn["f"][(1, n)](*args)) for n in _NAMES}
@@ -316,6 +323,7 @@ def supplement_comparison(curves: AeroCurves, hopf_point) -> SupplementCompariso
     alpha = _hopf_alpha(hopf_point)
     hop = hopf_analysis(curves, alpha)
     args = _curve_args(curves, alpha, hop.omega)
+    sym = _sym()
     fn = sym.numeric_functions()
     theirs_expr = sym.supplement_640()
     theirs = {k: float(sp.lambdify(sym.ARGS, e, "numpy")(*args)) for k, e in theirs_expr.items()}
@@ -358,6 +366,7 @@ def hopf_derivation() -> dict:
     ``"differences_640"`` (where (6.40) disagrees: ours, theirs, difference).
     Symbols ``cl0..cl3``, ``cd0..cd3`` are C_L, C_D and derivatives at alpha*, ``v`` is v*, ``w`` is omega.
     """
+    sym = _sym()
     a, tr, det = sym.linear_part()
     big, small = sym.eigenbasis_derivatives()
     dtau, dtheta = sym.crossing_speed_expressions()

@@ -1,0 +1,86 @@
+"""Benchmark: limit-cycle branch by collocation + continuation vs the brute-force backward integration.
+
+    python benchmarks/bench_hopf.py
+
+Prints times and ratios measured in the same run:
+
+1. the whole limit-cycle branch (at least 50 orbits) of a polynomial glider
+   with a subcritical Hopf point, and (if it is in the catalogue) of the
+   kinematic squirrel, against the 2017 authors' approach: for each of the
+   same pitches, integrate backward for 150 time units from just off the
+   equilibrium (solve_ivp, DOP853, rtol 1e-10, atol 1e-12, the tolerance the
+   collocation is converged to) and read the glide-angle extremes;
+2. the bifurcation diagram of one glider (target < 0.1 s), against a plain
+   pitch-by-pitch root search (``glidelib.equilibria`` at 500 pitches).
+
+BLAS is limited to one thread (set before NumPy is imported): the
+collocation solves small dense systems, for which threading only adds
+overhead on a shared machine; the baseline does not use BLAS.
+"""
+
+import os
+
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("MKL_NUM_THREADS", "1")
+
+import time  # noqa: E402
+
+import numpy as np  # noqa: E402
+
+import glidelib as gl  # noqa: E402
+from glidelib.bifurcation import bifurcation_diagram  # noqa: E402
+from glidelib.cycles import backward_integration_cycle, limit_cycle_branch  # noqa: E402
+from glidelib.hopf import hopf_analysis  # noqa: E402
+
+
+def best_of(func, repeat=3):
+    best, out = np.inf, None
+    for _ in range(repeat):
+        t = time.perf_counter()
+        out = func()
+        best = min(best, time.perf_counter() - t)
+    return best, out
+
+
+def bench_branch(name, curves, n_cycles=60, **kwargs):
+    diagram = bifurcation_diagram(curves)
+    hop = hopf_analysis(curves, diagram.hopfs[0])  # SymPy set-up happens here, outside the timing
+    t_branch, branch = best_of(lambda: limit_cycle_branch(curves, hop, max_cycles=n_cycles, **kwargs))
+    print(f"[{name}] {branch!r}")
+    t0 = time.perf_counter()
+    worst = 0.0
+    for cyc in branch.cycles:
+        eq = min(gl.equilibria(curves, cyc.pitch), key=lambda e: abs(e.gamma - hop.gamma))
+        brute = backward_integration_cycle(curves, cyc.pitch, (eq.gamma + 1e-3, eq.v), duration=150.0)
+        worst = max(worst, abs(brute.gamma_amplitude - cyc.gamma_amplitude))
+    t_brute = time.perf_counter() - t0
+    n = len(branch)
+    print(f"[{name}] continuation: {n} orbits in {t_branch:.3f} s ({1e3 * t_branch / n:.2f} ms per orbit)")
+    print(f"[{name}] brute force (150 time units backward per pitch): {t_brute:.2f} s")
+    print(f"[{name}] ratio brute force / continuation: {t_brute / t_branch:.0f}x")
+    print(f"[{name}] largest glide-angle amplitude difference brute force - BVP: {np.rad2deg(worst):.3g} deg")
+
+
+def bench_diagram(name):
+    curves = gl.load_glider(name).curves
+    t_diag, diagram = best_of(lambda: bifurcation_diagram(curves), repeat=5)
+    pitches = np.linspace(-np.pi / 2, np.pi / 4, 500)
+    t_plain, _ = best_of(lambda: [gl.equilibria(curves, p) for p in pitches], repeat=1)
+    print(f"[{name}] bifurcation diagram: {1e3 * t_diag:.1f} ms (target < 100 ms), "
+          f"{len(diagram.folds)} folds, {len(diagram.hopfs)} Hopf points, exact")
+    print(f"[{name}] plain root search at 500 pitches: {t_plain:.2f} s; ratio {t_plain / t_diag:.0f}x")
+
+
+def main():
+    poly = gl.AeroCurves.from_polynomials([1.0, -0.9, -2.0], [0.3, 0.5, 1.0], alpha0=0.5, alpha_range=(0.1, 0.9),
+                                          label="polynomial, subcritical Hopf")
+    bench_branch("polynomial", poly)
+    if "kinematic squirrel" in gl.gliders():
+        bench_branch("kinematic squirrel", gl.load_glider("kinematic squirrel").curves)
+    bench_diagram("airfoil snake")
+    bench_diagram("sugar glider")
+
+
+if __name__ == "__main__":
+    main()
