@@ -44,6 +44,8 @@ __all__ = [
     "backward_integration_cycle",
     "limit_cycle_branch",
     "monodromy",
+    "NormalFormCheck",
+    "normal_form_check",
     "periodic_orbit",
 ]
 
@@ -556,6 +558,70 @@ def _refine(x: np.ndarray, n: int, n2: int) -> np.ndarray:
 
 
 # ----------------------------------------------------------------------------- checks and the baseline
+@dataclass(frozen=True)
+class NormalFormCheck:
+    """The Hopf normal form's predictions (6.39)-(6.43) against the computed cycles next to the Hopf point.
+
+    Attributes
+    ----------
+    period_predicted, period_extrapolated : float
+        2 pi / omega, and the cycles' period extrapolated to theta-bar (quadratic fit).
+    amplitude_ratio : float
+        Computed / predicted glide-angle amplitude for the cycle closest to theta-bar.
+    exponent : float
+        Fitted exponent p of amplitude ~ |theta - theta-bar|^p over the nearest cycles (1/2 expected).
+    side_predicted, side_found : int
+        +1 if cycles exist above theta-bar, -1 below: from -d/a, and from the computed branch.
+    stable_predicted, stable_found : bool
+        Stability from the sign of a, and from the Floquet multipliers of the nearest cycle.
+    n_used : int
+        How many cycles the fits used.
+    """
+
+    period_predicted: float
+    period_extrapolated: float
+    amplitude_ratio: float
+    exponent: float
+    side_predicted: int
+    side_found: int
+    stable_predicted: bool
+    stable_found: bool
+    n_used: int
+
+    def __repr__(self) -> str:
+        side = {1: "above", -1: "below", 0: "?"}
+        return (
+            f"NormalFormCheck(period 2pi/omega {self.period_predicted:.5g} vs extrapolated {self.period_extrapolated:.5g}; "
+            f"amplitude computed/predicted {self.amplitude_ratio:.4f}; exponent {self.exponent:.4f}; "
+            f"side predicted {side[self.side_predicted]}, found {side[self.side_found]}; "
+            f"stable predicted {self.stable_predicted}, found {self.stable_found}; {self.n_used} cycles)"
+        )
+
+
+def normal_form_check(branch: LimitCycleBranch, n_near: int = 6) -> NormalFormCheck:
+    """Compare the normal-form predictions with the ``n_near`` cycles of ``branch`` closest to the Hopf point."""
+    hop = branch.hopf
+    if len(branch) < 3:
+        raise ValueError("the branch needs at least 3 cycles to compare with the normal form")
+    dist = branch.pitch - hop.pitch
+    order = np.argsort(np.abs(dist))[: max(3, int(n_near))]
+    d, amp, per = dist[order], branch.gamma_amplitude[order], branch.period[order]
+    exponent = float(np.polyfit(np.log(np.abs(d)), np.log(amp), 1)[0])
+    extrap = float(np.polyfit(d, per, 2)[-1])
+    nearest = branch.cycles[order[0]]
+    return NormalFormCheck(
+        period_predicted=float(hop.period),
+        period_extrapolated=extrap,
+        amplitude_ratio=float(amp[0] / hop.gamma_amplitude(nearest.pitch)),
+        exponent=exponent,
+        side_predicted=hop.cycle_side,
+        side_found=int(np.sign(np.median(d))),
+        stable_predicted=hop.cycle_stable,
+        stable_found=nearest.stable,
+        n_used=int(order.size),
+    )
+
+
 def monodromy(curves: AeroCurves, cycle: LimitCycle, rtol: float = 1e-11, atol: float = 1e-12):
     """Integrate the orbit and its variational equations over one period with solve_ivp (DOP853).
 

@@ -54,6 +54,18 @@ def test_branch_near_hopf_follows_normal_form(c2):
     assert np.polyfit(dist[near], br.period[near], 2)[-1] == pytest.approx(hop.period, rel=1e-4)
 
 
+def test_normal_form_check_agrees():
+    from glidelib.cycles import normal_form_check
+
+    for c2 in (-2.0, 0.0):
+        chk = normal_form_check(branch(c2)[1])
+        assert chk.side_found == chk.side_predicted
+        assert chk.stable_found == chk.stable_predicted
+        assert chk.exponent == pytest.approx(0.5, abs=0.01)
+        assert chk.amplitude_ratio == pytest.approx(1.0, abs=1e-3)
+        assert chk.period_extrapolated == pytest.approx(chk.period_predicted, rel=1e-4)
+
+
 def test_orbit_found_again_from_perturbed_guess():
     curves, br = branch(0.0)
     cyc = br.cycles[40]

@@ -93,11 +93,11 @@ def plot_limit_cycle_branch(branch, ax=None, *, color="black", label="limit cycl
         return ax
     p = np.rad2deg(branch.pitch)
     stable = branch.stable
-    for ext in (branch.gamma_min, branch.gamma_max):
+    for j, ext in enumerate((branch.gamma_min, branch.gamma_max)):
         e = np.rad2deg(ext)
         for s, stop in _kind_runs(stable.astype(object)):
             ax.plot(p[s : stop + 1], e[s : stop + 1], color=color, lw=1.6, ls="-" if stable[s] else "--",
-                    label=label if (ext is branch.gamma_min and s == 0) else None, zorder=6, **kwargs)
+                    label=label if (j == 0 and s == 0) else None, zorder=6, **kwargs)
     if predicted:
         hop = branch.hopf
         pp = np.linspace(hop.pitch, branch.pitch[np.argmax(np.abs(branch.pitch - hop.pitch))], 200)
