@@ -299,9 +299,13 @@ def equilibria(
             )
     out = []
     for a in sorted(found):
-        gm = a - pitch
-        # the root must point the force against weight, not with it
-        if curves.cl(a) * np.cos(gm) + curves.cd(a) * np.sin(gm) > 0:
+        if out and abs(a - out[-1].alpha) < 1e-12:
+            continue  # a root on a grid point is also the end of a bracket
+        cl, cd = float(curves.cl(a)), float(curves.cd(a))
+        # a root of the balance is an equilibrium only if the aerodynamic force
+        # exists and points against weight, i.e. gamma* = atan2(C_D, C_L) = alpha - pitch
+        mismatch = np.angle(np.exp(1j * (a - pitch - np.arctan2(cd, cl))))
+        if np.hypot(cl, cd) > 1e-12 and abs(mismatch) < 1e-8:
             out.append(equilibrium_at(curves, a))
     if require and not out:
         lo_d, hi_d = curves.alpha_range_deg

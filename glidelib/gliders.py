@@ -147,7 +147,7 @@ _EXTRA: dict[str, callable] = {}
 def register_glider(name: str, factory) -> None:
     """Add a glider to the catalogue: ``factory()`` must return a :class:`Glider`."""
     _EXTRA[name] = factory
-    load_glider.cache_clear()
+    _load.cache_clear()
 
 
 def gliders() -> list[str]:
@@ -168,7 +168,6 @@ def _raw_points(setting: FitSetting):
     return lift.alpha, lift.value, drag.alpha, drag.value
 
 
-@lru_cache(maxsize=None)
 def load_glider(name: str) -> Glider:
     """Load a glider of the catalogue by name (see :func:`gliders`).
 
@@ -178,12 +177,18 @@ def load_glider(name: str) -> Glider:
         If the name is not in the catalogue (the message lists the names).
     """
     key = str(name).strip().lower()
-    if key in _EXTRA:
-        return _EXTRA[key]()
-    if key not in FIT_SETTINGS:
+    if key not in FIT_SETTINGS and key not in _EXTRA:
         raise UnknownGliderError(
             f"unknown glider {name!r}; the catalogue has: {', '.join(gliders())}"
         )
+    return _load(key)
+
+
+@lru_cache(maxsize=None)
+def _load(key: str) -> Glider:
+    """Build (once) the glider of a normalised catalogue name."""
+    if key in _EXTRA:
+        return _EXTRA[key]()
     st = FIT_SETTINGS[key]
     a_cl, cl, a_cd, cd = _raw_points(st)
     rng = None if st.alpha_range_deg is None else tuple(np.deg2rad(st.alpha_range_deg))
