@@ -46,6 +46,11 @@ __all__ = [
     "monodromy",
     "NormalFormCheck",
     "normal_form_check",
+    "CycleSweep",
+    "SweepComparison",
+    "brute_force_sweep",
+    "compare_with_sweep",
+    "load_brute_force_sweep_2017",
     "periodic_orbit",
 ]
 
@@ -709,3 +714,170 @@ def backward_integration_cycle(
     g = sol.y[0]
     return BruteForceCycle(pitch=float(pitch), gamma_min=float(g.min()), gamma_max=float(g.max()),
                            duration=float(duration))
+
+
+# ----------------------------------------------------------------------------- the 2017 sweep
+@dataclass(frozen=True, eq=False)
+class CycleSweep:
+    """Glide-angle extremes of cycles at a list of pitches (e.g. the 2017 brute-force result).
+
+    Attributes
+    ----------
+    pitch, gamma_min, gamma_max : ndarray
+        Pitches (rad) at which a cycle was found, and its extreme glide angles (rad).
+    pitches_tried : ndarray
+        Every pitch that was tried (rad), cycle or not.
+    source : str
+    """
+
+    pitch: np.ndarray
+    gamma_min: np.ndarray
+    gamma_max: np.ndarray
+    pitches_tried: np.ndarray
+    source: str = ""
+
+    @property
+    def gamma_amplitude(self) -> np.ndarray:
+        return 0.5 * (self.gamma_max - self.gamma_min)
+
+    def __repr__(self) -> str:
+        p = np.rad2deg(self.pitch)
+        return (
+            f"CycleSweep({self.source}: {p.size} cycles at pitches {p.min():.3f} to {p.max():.3f} deg, "
+            f"{self.pitches_tried.size} pitches tried, glide-angle amplitude up to "
+            f"{np.rad2deg(self.gamma_amplitude.max()):.3f} deg)"
+        )
+
+
+def load_brute_force_sweep_2017() -> CycleSweep:
+    """The 2017 authors' brute-force limit-cycle sweep for the kinematic squirrel.
+
+    Files ``Bahlman2013/hpitches.txt`` (pitch of each cycle found, rad),
+    ``hgammas.txt`` (min and max glide angle on it, rad) and
+    ``hopf_pitch.txt`` (the pitches tried), fetched and verified through
+    :func:`glidelib.data.fetch`. A computed result, not a measurement.
+    """
+    from . import data
+    from .errors import DataFileError
+
+    try:
+        pitch = np.loadtxt(data.fetch("Bahlman2013/hpitches.txt"), ndmin=1)
+        gam = np.loadtxt(data.fetch("Bahlman2013/hgammas.txt"), ndmin=2)
+        tried = np.loadtxt(data.fetch("Bahlman2013/hopf_pitch.txt"), ndmin=1)
+    except ValueError as exc:
+        raise DataFileError(f"could not parse the 2017 limit-cycle sweep files: {exc}") from exc
+    if gam.shape != (pitch.size, 2):
+        raise DataFileError(
+            f"hgammas.txt should have two columns (min, max) and one row per pitch of hpitches.txt "
+            f"({pitch.size}), but has shape {gam.shape}"
+        )
+    return CycleSweep(pitch=pitch, gamma_min=gam[:, 0], gamma_max=gam[:, 1], pitches_tried=tried,
+                      source="Yeaton et al. (2017) backward integration")
+
+
+def brute_force_sweep(curves: AeroCurves, pitches, near_gamma: float, *, duration: float = 150.0,
+                      offset: float = 1e-3, backward: bool = True, rtol: float = 1e-10,
+                      atol: float = 1e-12) -> CycleSweep:
+    """The brute-force sweep: at each pitch, integrate from just off the equilibrium and read the extremes.
+
+    Parameters
+    ----------
+    pitches : array_like
+        Pitches (rad).
+    near_gamma : float
+        Glide angle (rad) used to choose the equilibrium to start from (the
+        one closest to it, e.g. the Hopf point's).
+    duration, offset, backward, rtol, atol
+        Run length, initial offset in gamma from the equilibrium, direction
+        and tolerances of :func:`backward_integration_cycle`.
+    """
+    from .equilibria import equilibria
+
+    out_p, gmin, gmax = [], [], []
+    for p in np.atleast_1d(np.asarray(pitches, dtype=float)):
+        eqs = equilibria(curves, p)
+        if not eqs:
+            continue
+        eq = min(eqs, key=lambda e: abs(e.gamma - near_gamma))
+        try:
+            b = backward_integration_cycle(curves, p, (eq.gamma + offset, eq.v), duration=duration,
+                                           backward=backward, rtol=rtol, atol=atol)
+        except ValueError:
+            continue
+        out_p.append(p)
+        gmin.append(b.gamma_min)
+        gmax.append(b.gamma_max)
+    return CycleSweep(pitch=np.array(out_p), gamma_min=np.array(gmin), gamma_max=np.array(gmax),
+                      pitches_tried=np.atleast_1d(np.asarray(pitches, dtype=float)),
+                      source=f"{'backward' if backward else 'forward'} integration for {duration:g} time units")
+
+
+@dataclass(frozen=True, eq=False)
+class SweepComparison:
+    """A cycle branch against a sweep at the sweep's pitches (inside the branch's pitch span).
+
+    Attributes
+    ----------
+    pitch : ndarray
+        Sweep pitches where the branch has a cycle (rad).
+    amplitude_branch, amplitude_sweep : ndarray
+        Glide-angle amplitudes (rad) there, the branch's interpolated in pitch.
+    gamma_min_difference, gamma_max_difference : ndarray
+        Sweep minus branch (rad).
+    outside : ndarray
+        Sweep pitches beyond the branch's span (rad).
+    """
+
+    pitch: np.ndarray
+    amplitude_branch: np.ndarray
+    amplitude_sweep: np.ndarray
+    gamma_min_difference: np.ndarray
+    gamma_max_difference: np.ndarray
+    outside: np.ndarray
+
+    @property
+    def amplitude_difference(self) -> np.ndarray:
+        return self.amplitude_sweep - self.amplitude_branch
+
+    @property
+    def largest(self) -> tuple[float, float]:
+        """(pitch, sweep minus branch amplitude) where the amplitudes differ most (rad)."""
+        i = int(np.argmax(np.abs(self.amplitude_difference)))
+        return float(self.pitch[i]), float(self.amplitude_difference[i])
+
+    def __repr__(self) -> str:
+        if self.pitch.size == 0:
+            return "SweepComparison(no common pitches)"
+        p, d = self.largest
+        return (
+            f"SweepComparison({self.pitch.size} common pitches, {self.outside.size} outside the branch; largest "
+            f"amplitude difference {np.rad2deg(d):+.4f} deg at pitch {np.rad2deg(p):.4f} deg; median |difference| "
+            f"{np.rad2deg(np.median(np.abs(self.amplitude_difference))):.4f} deg)"
+        )
+
+
+def compare_with_sweep(branch: LimitCycleBranch, sweep: CycleSweep) -> SweepComparison:
+    """Interpolate the branch's glide-angle extremes at the sweep's pitches and subtract.
+
+    Uses the part of the branch that is monotonic in pitch from the Hopf point
+    (up to the first fold of cycles, if any).
+    """
+    p = branch.pitch
+    if p.size < 2:
+        raise ValueError("the branch needs at least 2 cycles to compare with a sweep")
+    dp = np.diff(p)
+    turn = np.flatnonzero(np.sign(dp) != np.sign(dp[0]))
+    stop = p.size if turn.size == 0 else int(turn[0]) + 1
+    order = np.argsort(p[:stop])
+    pp, gmin, gmax = p[:stop][order], branch.gamma_min[:stop][order], branch.gamma_max[:stop][order]
+    inside = (sweep.pitch >= pp[0]) & (sweep.pitch <= pp[-1])
+    q = sweep.pitch[inside]
+    bmin, bmax = np.interp(q, pp, gmin), np.interp(q, pp, gmax)
+    return SweepComparison(
+        pitch=q,
+        amplitude_branch=0.5 * (bmax - bmin),
+        amplitude_sweep=sweep.gamma_amplitude[inside],
+        gamma_min_difference=sweep.gamma_min[inside] - bmin,
+        gamma_max_difference=sweep.gamma_max[inside] - bmax,
+        outside=sweep.pitch[~inside],
+    )

@@ -120,3 +120,22 @@ def test_bad_input():
     with pytest.raises(ValueError, match="not a Hopf point"):
         limit_cycle_branch(curves, 0.3)
     assert "LimitCycleBranch(" in repr(branch(0.0)[1])
+
+
+def test_2017_sweep_loads_and_comparison_with_brute_force():
+    from glidelib.cycles import brute_force_sweep, compare_with_sweep, load_brute_force_sweep_2017
+
+    sweep = load_brute_force_sweep_2017()
+    assert sweep.pitch.size == sweep.gamma_min.size == 110
+    assert np.all(sweep.gamma_max > sweep.gamma_min)
+    assert np.all(np.isin(sweep.pitch, sweep.pitches_tried))
+    curves, br = branch(-2.0)
+    # far from the Hopf point (multiplier ~2.5) a long enough backward run converges onto the BVP cycle
+    pitches = br.pitch[[65, 70, 75]]
+    brute = brute_force_sweep(curves, pitches, br.hopf.gamma, duration=800.0)
+    cmp = compare_with_sweep(br, brute)
+    assert cmp.pitch.size == 3 and cmp.outside.size == 0
+    assert np.max(np.abs(cmp.amplitude_difference)) < 1e-6
+    # close to the Hopf point 150 time units are far too short: the brute force is not yet on the cycle
+    near = brute_force_sweep(curves, br.pitch[[3]], br.hopf.gamma, duration=150.0)
+    assert compare_with_sweep(br, near).amplitude_difference[0] < -1e-3

@@ -15,6 +15,7 @@ __all__ = [
     "plot_limit_cycle_branch",
     "plot_cycle_orbit",
     "plot_amplitude_scaling",
+    "plot_cycle_polar_diagram",
     "bifurcation_legend_handles",
 ]
 
@@ -135,4 +136,35 @@ def plot_amplitude_scaling(branch, ax=None, *, color="black"):
               lw=1, label=r"(6.43): $\propto\sqrt{|\theta-\bar\theta|}$")
     ax.set_xlabel(r"$|\theta - \bar\theta|$ (deg)")
     ax.set_ylabel("glide-angle amplitude (deg)")
+    return ax
+
+
+def plot_cycle_polar_diagram(curves, pitch, cycle=None, ax=None, *, vx_lim=(0.0, 1.6), vz_lim=(-1.6, 0.0),
+                             density=1.1, cycle_color="black"):
+    """Velocity polar diagram at one pitch with the flow, its equilibria and a limit cycle (figure 7c).
+
+    The flow (streamlines of the rescaled Cartesian equations) is drawn only
+    where the angle of attack lies inside the curves' data; equilibria are
+    marked by kind.
+    """
+    from ..equilibria import equilibria
+    from ..model import cartesian_rhs
+    from .style import plot_equilibria
+
+    ax = new_axes(ax)
+    vx, vz = np.meshgrid(np.linspace(*vx_lim, 160), np.linspace(*vz_lim, 160))
+    ax_, az_ = cartesian_rhs(curves, pitch, vx, vz, outside="nan")
+    speed = np.hypot(ax_, az_)
+    ax.streamplot(vx, vz, ax_, az_, density=density, color="0.65", linewidth=0.6, arrowsize=0.7, zorder=1)
+    ax.contour(vx, vz, speed, levels=[0.1], colors="0.35", linewidths=0.6, linestyles=":", zorder=2)
+    plot_equilibria(ax, equilibria(curves, pitch))
+    if cycle is not None:
+        plot_cycle_orbit(cycle, ax, color=cycle_color, lw=1.8, zorder=6,
+                         ls="-" if cycle.stable else "--",
+                         label=f"{'stable' if cycle.stable else 'unstable'} limit cycle")
+    ax.set_xlim(*vx_lim)
+    ax.set_ylim(*vz_lim)
+    ax.set_aspect("equal")
+    ax.set_xlabel(r"$\hat v_x$")
+    ax.set_ylabel(r"$\hat v_z$")
     return ax
