@@ -29,10 +29,12 @@ equations integrated with :func:`scipy.integrate.solve_ivp`.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+import warnings
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
+from scipy.linalg import LinAlgWarning, lu_factor, lu_solve
 
 from .bifurcation import HopfPoint
 from .curves import AeroCurves
@@ -107,24 +109,18 @@ def _trig_extremes(values: np.ndarray) -> tuple[float, float]:
     k = np.arange(c.size)
     wk = np.where((k == 0) | ((n % 2 == 0) & (k == n // 2)), 1.0, 2.0)
     fine = _resample(values, 16 * n)
-    s_fine = np.linspace(0.0, 2 * np.pi, 16 * n, endpoint=False)
-    out = []
-    for i in (int(np.argmin(fine)), int(np.argmax(fine))):
-        s = s_fine[i]
-        for _ in range(8):
-            e = np.exp(1j * k * s)
-            d1 = np.sum(wk * np.real(1j * k * c * e))
-            d2 = np.sum(wk * np.real(-(k**2) * c * e))
-            if d2 == 0:
-                break
-            step = d1 / d2
-            s -= step
-            if abs(step) < 1e-15:
-                break
-        val = float(np.sum(wk * np.real(c * np.exp(1j * k * s))))
-        # keep the grid value if Newton wandered off to another extremum
-        out.append(val if abs(val - fine[i]) < 1e-3 * (np.ptp(fine) + 1e-300) else float(fine[i]))
-    return out[0], out[1]
+    idx = np.array([np.argmin(fine), np.argmax(fine)])
+    s = 2 * np.pi * idx / (16 * n)
+    for _ in range(4):  # Newton on the derivative; quadratic from a start within 2 pi/(32 n)
+        e = np.exp(1j * np.outer(s, k))
+        d1 = np.real(e * (1j * k * c)) @ wk
+        d2 = np.real(e * (-(k**2) * c)) @ wk
+        s = s - np.where(d2 != 0, d1 / np.where(d2 != 0, d2, 1.0), 0.0)
+    val = np.real(np.exp(1j * np.outer(s, k)) * c) @ wk
+    # keep the grid value if Newton wandered off to another extremum
+    ok = np.abs(val - fine[idx]) < 1e-3 * (np.ptp(fine) + 1e-300)
+    val = np.where(ok, val, fine[idx])
+    return float(val[0]), float(val[1])
 
 
 def _spectral_tail(values: np.ndarray) -> float:
@@ -307,24 +303,44 @@ class _Collocation:
         """Newton's method on the collocation system closed by one extra linear equation.
 
         ``extra_row @ x = extra_rhs``: fixes the pitch (natural parameter) or
-        the pseudo-arclength.
+        the pseudo-arclength. Stops when the correction, or the next one
+        predicted from quadratic convergence, is below ``tol``. The LU factors
+        of the last Jacobian also give the branch tangent (kept in
+        ``self.last_tangent``: the null vector of the collocation Jacobian,
+        normalised by ``extra_row``), so no extra solve is needed for it.
         """
         x = x0.copy()
+        rhs_t = np.zeros(2 * self.n + 2)
+        rhs_t[-1] = 1.0
+        previous = None
         for it in range(1, max_iter + 1):
             res, j = self.residual_jacobian(x, ref_dot)
             full_res = np.append(res, extra_row @ x - extra_rhs)
             full_j = np.vstack([j, extra_row])
             try:
-                dx = np.linalg.solve(full_j, -full_res)
-            except np.linalg.LinAlgError:
+                with warnings.catch_warnings():
+                    warnings.simplefilter("error", LinAlgWarning)
+                    lu = lu_factor(full_j, check_finite=False)
+            except (LinAlgWarning, ValueError, np.linalg.LinAlgError):
                 return x, False, it
+            dx = lu_solve(lu, -full_res, check_finite=False)
+            self.last_tangent = lu_solve(lu, rhs_t, check_finite=False)
             x = x + dx
             if not np.all(np.isfinite(x)) or np.any(x[self.n : 2 * self.n] <= 0):
                 return x, False, it
-            if np.max(np.abs(dx)) < tol * (1 + np.max(np.abs(x[: 2 * self.n]))):
+            size = np.max(np.abs(dx))
+            scale = tol * (1 + np.max(np.abs(x[: 2 * self.n])))
+            if size < scale or (previous is not None and size < 1e-3 * previous and size**2 / previous < scale):
                 return x, True, it
+            previous = size
         res, _ = self.residual_jacobian(x, ref_dot)
         return x, bool(np.max(np.abs(res)) < 1e-9), max_iter
+
+    @staticmethod
+    def oriented(t, previous):
+        """``t`` normalised and turned to point along ``previous``."""
+        t = t / np.linalg.norm(t)
+        return -t if t @ previous < 0 else t
 
     def tangent(self, x, ref_dot, previous):
         """Unit tangent of the solution branch, oriented along ``previous``."""
@@ -332,11 +348,7 @@ class _Collocation:
         full = np.vstack([j, previous])
         rhs = np.zeros(2 * self.n + 2)
         rhs[-1] = 1.0
-        t = np.linalg.solve(full, rhs)
-        t /= np.linalg.norm(t)
-        if t @ previous < 0:
-            t = -t
-        return t
+        return self.oriented(np.linalg.solve(full, rhs), previous)
 
     def cycle(self, x) -> LimitCycle:
         n = self.n
@@ -535,8 +547,8 @@ def limit_cycle_branch(
             tangent /= np.linalg.norm(tangent)
             continue
         cycles.append(cyc)
-        new_t = col.tangent(xn, col.ref_derivative(xn), weights * tangent)
-        x, tangent = xn, new_t
+        # the tangent from the LU factors of Newton's last Jacobian (its last row is weights * tangent)
+        x, tangent = xn, col.oriented(col.last_tangent, weights * tangent)
         if iters <= 3:
             ds = min(ds * 1.4, max_step)
         elif iters > 6:
