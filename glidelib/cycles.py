@@ -431,6 +431,7 @@ def limit_cycle_branch(
     n_max: int = 512,
     pitch_range=None,
     period_limit: float = 10.0,
+    resolution: float = 1e-7,
 ) -> LimitCycleBranch:
     """Continue the branch of limit cycles born at a Hopf point, in pitch (supplement §6.2).
 
@@ -457,6 +458,14 @@ def limit_cycle_branch(
     period_limit : float
         Stop when the period exceeds this multiple of 2 pi/omega (the branch
         is then approaching a homoclinic orbit of a saddle).
+    resolution : float
+        Largest allowed relative size of the upper quarter of the orbit's
+        Fourier spectrum; more points are used above it. For analytic curves
+        the spectrum falls off exponentially and 64 points give errors near
+        1e-14; cubic splines have jumps in the third derivative at their
+        knots, the spectrum then decays only algebraically (about N^-5), and
+        1e-7 leaves errors below about 1e-9 in glide angle and period
+        (checked against :func:`monodromy` in the tests).
 
     Returns
     -------
@@ -534,7 +543,7 @@ def limit_cycle_branch(
             cycles.append(cyc)
             break
         tail = _spectral_tail(np.array([cyc.gamma, cyc.v]))
-        if tail > 1e-10:
+        if tail > resolution:
             if 2 * col.n > n_max:
                 reason = (f"the orbit at pitch {cyc.pitch_deg:.4f} deg needs more than {n_max} collocation points "
                           "(it is developing sharp corners, e.g. near a homoclinic orbit)")
