@@ -40,7 +40,15 @@ from .errors import OutOfRangeError
 from .integrate import DEFAULT_BOX, Trajectory, integrate
 from .model import cartesian_rhs, glide_angle
 
-__all__ = ["PolarDiagram", "Separatrix", "polar_diagram", "valid_region", "saddle_manifold_starts"]
+__all__ = [
+    "GlideHistory",
+    "PolarDiagram",
+    "Separatrix",
+    "glide_history",
+    "polar_diagram",
+    "saddle_manifold_starts",
+    "valid_region",
+]
 
 
 @dataclass(frozen=True, eq=False)
@@ -435,4 +443,130 @@ def polar_diagram(
         extrapolated=extrapolated,
         low_acceleration=(acc < low_acceleration) & ~extrapolated,
         low_acceleration_threshold=float(low_acceleration),
+    )
+
+
+@dataclass(frozen=True, eq=False)
+class GlideHistory:
+    """One glide as time series, with its two landmarks (paper fig. 1).
+
+    Attributes
+    ----------
+    t, x, z, vx, vz : ndarray
+        Time, position and velocity (rescaled).
+    ax, az, acceleration : ndarray
+        Acceleration components and magnitude (units of g).
+    gamma : ndarray
+        Glide angle (rad).
+    i_max_gamma : int
+        Sample of the largest glide angle.
+    i_low_acceleration : int or None
+        First sample after which |a| stays below ``threshold`` to the end,
+        None if it never does.
+    threshold : float
+    reason : str
+        Why the trajectory stopped.
+    """
+
+    t: np.ndarray
+    x: np.ndarray
+    z: np.ndarray
+    vx: np.ndarray
+    vz: np.ndarray
+    ax: np.ndarray
+    az: np.ndarray
+    acceleration: np.ndarray
+    gamma: np.ndarray
+    i_max_gamma: int
+    i_low_acceleration: int | None
+    threshold: float
+    reason: str
+
+    @property
+    def t_max_gamma(self) -> float:
+        return float(self.t[self.i_max_gamma])
+
+    @property
+    def max_gamma(self) -> float:
+        return float(self.gamma[self.i_max_gamma])
+
+    @property
+    def t_low_acceleration(self) -> float | None:
+        return None if self.i_low_acceleration is None else float(self.t[self.i_low_acceleration])
+
+    def __repr__(self) -> str:
+        low = (
+            "never" if self.i_low_acceleration is None
+            else f"from t = {self.t_low_acceleration:.3f} at (vx, vz) = "
+            f"({self.vx[self.i_low_acceleration]:.4f}, {self.vz[self.i_low_acceleration]:.4f})"
+        )
+        return (
+            f"GlideHistory(t 0 to {self.t[-1]:.3f}, max glide angle "
+            f"{np.rad2deg(self.max_gamma):.2f} deg at t = {self.t_max_gamma:.3f}, |a| < "
+            f"{self.threshold:g} {low}; end (vx, vz) = ({self.vx[-1]:.4f}, {self.vz[-1]:.4f}), "
+            f"stopped: {self.reason})"
+        )
+
+
+def glide_history(
+    curves,
+    pitch: float,
+    v0,
+    t_max: float = 30.0,
+    *,
+    threshold: float = 0.1,
+    samples: int = 601,
+    rtol: float = 1e-9,
+    atol: float = 1e-11,
+) -> GlideHistory:
+    """Integrate one glide with its position and sample it evenly in time (paper fig. 1).
+
+    Parameters
+    ----------
+    curves : AeroCurves or Glider
+    pitch : float
+        Pitch (rad).
+    v0 : (float, float)
+        Initial (vx, vz).
+    t_max : float
+        End time.
+    threshold : float
+        Acceleration (units of g) below which the glide counts as settled.
+    samples : int
+        Evenly spaced samples (the integrator's own steps are interpolated
+        by cubic Hermite polynomials from the exact derivatives).
+
+    Returns
+    -------
+    GlideHistory
+    """
+    if not isinstance(curves, AeroCurves) and hasattr(curves, "curves"):
+        curves = curves.curves
+    (tr,) = integrate(curves, pitch, np.asarray(v0, float)[None, :2], t_max, positions=True,
+                      box=None, rtol=rtol, atol=atol)
+    if tr.t.size < 2:
+        raise OutOfRangeError("the initial condition lies outside the data range of the curves; "
+                              "choose a velocity whose angle of attack is in range")
+    from scipy.interpolate import CubicHermiteSpline
+
+    y = np.column_stack([tr.vx, tr.vz, tr.x, tr.z])
+    axs, azs = cartesian_rhs(curves, pitch, tr.vx, tr.vz, outside="extrapolate")
+    dy = np.column_stack([axs, azs, tr.vx, tr.vz])
+    t = np.linspace(tr.t[0], tr.t[-1], int(samples))
+    ys = CubicHermiteSpline(tr.t, y, dy, axis=0)(t)
+    vx, vz, x, z = ys.T
+    ax, az = cartesian_rhs(curves, pitch, vx, vz, outside="extrapolate")
+    acc = np.hypot(ax, az)
+    gamma = glide_angle(vx, vz)
+    above = np.flatnonzero(acc >= threshold)
+    if above.size == 0:
+        i_low = 0
+    elif above[-1] == acc.size - 1:
+        i_low = None
+    else:
+        i_low = int(above[-1] + 1)
+    return GlideHistory(
+        t=t, x=x, z=z, vx=vx, vz=vz, ax=ax, az=az, acceleration=acc, gamma=gamma,
+        i_max_gamma=int(np.argmax(gamma)), i_low_acceleration=i_low,
+        threshold=float(threshold), reason=tr.reason,
     )

@@ -1,0 +1,227 @@
+"""Tests of the batch Dormand–Prince integrator against SciPy's DOP853 and by construction."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
+
+import glidelib as gl
+from glidelib.integrate import DEFAULT_BOX, DormandPrince54, _dense, dopri_step, integrate
+
+PITCH = np.deg2rad(5.0)
+
+
+@pytest.fixture(scope="module")
+def snake():
+    return gl.load_glider("airfoil snake").curves
+
+
+def _reference(curves, pitch, y0, t_max=30.0, backward=False, positions=False, box=DEFAULT_BOX):
+    """Per-trajectory solve_ivp(DOP853, rtol=1e-10, atol=1e-12) with terminal events."""
+    lo, hi = curves.alpha_range
+
+    def rhs(t, y):
+        ax, az = gl.cartesian_rhs(curves, pitch, y[0], y[1], outside="extrapolate")
+        return [ax, az, y[0], y[1]] if positions else [ax, az]
+
+    (bx0, bx1), (bz0, bz1) = box
+    funcs = [
+        ("alpha_range", lambda t, y: pitch - np.arctan2(y[1], y[0]) - lo),
+        ("alpha_range", lambda t, y: hi - (pitch - np.arctan2(y[1], y[0]))),
+        ("box", lambda t, y: y[0] - bx0),
+        ("box", lambda t, y: bx1 - y[0]),
+        ("box", lambda t, y: y[1] - bz0),
+        ("box", lambda t, y: bz1 - y[1]),
+    ]
+    for _, f in funcs:
+        f.terminal = True
+        f.direction = -1
+    sol = solve_ivp(rhs, (0.0, -t_max if backward else t_max), y0, method="DOP853",
+                    rtol=1e-10, atol=1e-12, events=[f for _, f in funcs])
+    reason = "t_max"
+    for (name, _), te in zip(funcs, sol.t_events):
+        if te.size:
+            reason = name
+    return sol, reason
+
+
+def _inside_seeds(curves, pitch, n, seed):
+    rng = np.random.default_rng(seed)
+    pts = np.column_stack([rng.uniform(0.05, 1.2, 4 * n), rng.uniform(-1.2, -0.02, 4 * n)])
+    alpha = gl.angle_of_attack(pts[:, 0], pts[:, 1], pitch)
+    lo, hi = curves.alpha_range
+    pts = pts[(alpha > lo + 0.02) & (alpha < hi - 0.02)]
+    return pts[:n]
+
+
+@pytest.mark.parametrize("backward", [False, True])
+def test_end_points_match_dop853_reference(snake, backward):
+    v0 = _inside_seeds(snake, PITCH, 30, seed=1 + backward)
+    trajs = integrate(snake, PITCH, v0, backward=backward)
+    reasons = set()
+    for y0, tr in zip(v0, trajs):
+        sol, reason = _reference(snake, PITCH, y0, backward=backward)
+        assert tr.reason == reason
+        reasons.add(reason)
+        np.testing.assert_allclose(tr.end, sol.y[:, -1], atol=1e-6, rtol=0)
+        assert tr.t[-1] == pytest.approx(sol.t[-1], abs=1e-4)
+        assert np.all(np.diff(tr.t) * (-1 if backward else 1) > 0)
+    # the sample exercises more than one way of stopping
+    assert len(reasons) >= 2
+
+
+def test_positions_match_reference(snake):
+    v0 = np.array([[1.0, -0.1, 0.0, 0.0], [0.5, -0.3, 2.0, -1.0]])
+    trajs = integrate(snake, PITCH, v0, t_max=10.0, positions=True)
+    for y0, tr in zip(v0, trajs):
+        sol, reason = _reference(snake, PITCH, y0, t_max=10.0, positions=True)
+        assert tr.reason == reason
+        np.testing.assert_allclose([tr.vx[-1], tr.vz[-1], tr.x[-1], tr.z[-1]], sol.y[:, -1], atol=1e-6)
+        assert tr.x[0] == y0[2] and tr.z[0] == y0[3]
+    # positions default to the origin
+    (tr,) = integrate(snake, PITCH, [[1.0, -0.1]], t_max=1.0, positions=True)
+    assert tr.x[0] == 0.0 and tr.z[0] == 0.0 and tr.x[-1] > 0.5
+
+
+def test_stop_at_t_max_near_stable_node(snake):
+    node = [e for e in gl.equilibria(snake, PITCH) if e.kind == "stable node"][0]
+    (tr,) = integrate(snake, PITCH, [[node.vx + 0.01, node.vz - 0.01]], t_max=12.5)
+    assert tr.reason == "t_max"
+    assert tr.t[-1] == pytest.approx(12.5, abs=1e-12)
+    np.testing.assert_allclose(tr.end, [node.vx, node.vz], atol=1e-4)
+
+
+def test_stop_at_alpha_border_is_located_on_the_border(snake):
+    lo, hi = snake.alpha_range
+    # just inside the upper border, where the flow leaves the data range
+    g = hi - PITCH - 0.01
+    (tr,) = integrate(snake, PITCH, [[0.4 * np.cos(g), -0.4 * np.sin(g)]])
+    assert tr.reason == "alpha_range"
+    alpha_end = gl.angle_of_attack(tr.vx[-1], tr.vz[-1], PITCH)
+    assert alpha_end == pytest.approx(hi, abs=1e-10)
+    # every earlier sample is inside the range
+    assert np.all(gl.angle_of_attack(tr.vx[:-1], tr.vz[:-1], PITCH) <= hi)
+
+
+def test_stop_at_box_is_located_on_the_box(snake):
+    # backward from inside, the flow runs out of the top edge vz = 0
+    (tr,) = integrate(snake, PITCH, [[0.9, -0.05]], backward=True)
+    assert tr.reason == "box"
+    (bx0, bx1), (bz0, bz1) = DEFAULT_BOX
+    dist = min(abs(tr.vx[-1] - bx0), abs(tr.vx[-1] - bx1), abs(tr.vz[-1] - bz0), abs(tr.vz[-1] - bz1))
+    assert dist < 1e-10
+    assert tr.t[-1] < 0
+
+
+def test_box_none_and_custom_box(snake):
+    (tr,) = integrate(snake, PITCH, [[0.9, -0.05]], backward=True, box=None, t_max=0.5)
+    assert tr.reason in ("t_max", "alpha_range")
+    box = ((0.5, 0.7), (-0.6, -0.45))
+    (tr,) = integrate(snake, PITCH, [[0.6, -0.5]], box=box)
+    assert tr.reason == "box"
+    edges = np.abs(np.array([tr.vx[-1], tr.vx[-1], tr.vz[-1], tr.vz[-1]]) - np.ravel(box))
+    assert edges.min() < 1e-10
+
+
+def test_rest_threshold_stops_as_equilibrium(snake):
+    (tr,) = integrate(snake, PITCH, [[1.0, -0.1]], rest_threshold=1e-3)
+    assert tr.reason == "equilibrium"
+    a = gl.acceleration_magnitude(snake, PITCH, tr.vx[-1], tr.vz[-1])
+    assert a == pytest.approx(1e-3, rel=1e-6)
+    assert tr.t[-1] < 30
+
+
+def test_max_steps_and_start_outside(snake):
+    (tr,) = integrate(snake, PITCH, [[1.0, -0.1]], max_steps=3)
+    assert tr.reason == "max_steps" and len(tr) <= 4
+    # alpha = 80 deg + 5 deg, outside the data (-10 to 60 deg): stops at once
+    g = np.deg2rad(80.0)
+    out = integrate(snake, PITCH, [[0.5 * np.cos(g), -0.5 * np.sin(g)], [1.3, -0.5]])
+    assert [t.reason for t in out] == ["alpha_range", "box"]
+    assert all(len(t) == 1 and t.t[0] == 0.0 for t in out)
+
+
+def test_constant_coefficients_have_no_alpha_border():
+    c = gl.AeroCurves.constant(0.54, 0.29)
+    (tr,) = integrate(c, 0.0, [[0.5, -0.5]], t_max=40.0)
+    eq = gl.equilibria(c, np.arctan2(0.29, 0.54))
+    assert tr.reason == "t_max"
+    # the equilibrium speed (C_L^2 + C_D^2)^(-1/4), whatever the pitch
+    assert np.hypot(*tr.end) == pytest.approx((0.54**2 + 0.29**2) ** -0.25, abs=1e-6)
+    assert len(eq) == 1
+
+
+def test_trajectory_order_and_repr(snake):
+    v0 = np.array([[1.0, -0.1], [0.9, -0.05], [0.6, -0.6]])
+    trajs = integrate(snake, PITCH, v0, t_max=2.0)
+    for y0, tr in zip(v0, trajs):
+        np.testing.assert_array_equal(tr.start, y0)
+    assert "Trajectory(forward" in repr(trajs[0])
+    assert integrate(snake, PITCH, [1.0, -0.1], t_max=1.0)[0].reason == "t_max"
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        (dict(v0=[[1.0, np.nan]]), "NaN"),
+        (dict(v0=[[1.0, -0.1, 3.0]]), "shape"),
+        (dict(v0=[[1.0, -0.1]], direction=0), "direction"),
+        (dict(v0=[[1.0, -0.1]], t_max=-1.0), "t_max"),
+    ],
+)
+def test_bad_input_is_explained(snake, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        integrate(snake, PITCH, **kwargs)
+
+
+def test_tableau_is_consistent():
+    m = DormandPrince54
+    np.testing.assert_allclose(m.A.sum(axis=1), m.C, atol=1e-15)
+    assert m.B.sum() == pytest.approx(1.0, abs=1e-15)
+    assert m.E.sum() == pytest.approx(0.0, abs=1e-15)
+    # fifth-order conditions sum b c^(q-1) = 1/q for the quadrature part
+    for q in range(1, 6):
+        assert np.dot(m.B, m.C ** (q - 1)) == pytest.approx(1.0 / q, abs=1e-14)
+    # the dense output ends at the fifth-order solution
+    np.testing.assert_allclose(m.P.sum(axis=1)[:6], m.B, atol=1e-14)
+    assert m.P.sum(axis=1)[6] == pytest.approx(0.0, abs=1e-14)
+
+
+def test_step_is_fifth_order_and_dense_output_fourth():
+    lam = np.array([-1.3, 0.7])
+    rhs = lambda y: lam * y  # noqa: E731
+    y0 = np.ones((2, 2))
+    errs, derrs = [], []
+    for h in (0.1, 0.05):
+        hh = np.full(2, h)
+        y1, _, _, k = dopri_step(rhs, y0, rhs(y0), hh)
+        errs.append(np.max(np.abs(y1 - np.exp(lam * h))))
+        ym = _dense(y0, hh, k, np.full(2, 0.5))
+        derrs.append(np.max(np.abs(ym - np.exp(lam * h / 2))))
+    assert np.log2(errs[0] / errs[1]) > 5.7  # local error O(h^6)
+    assert np.log2(derrs[0] / derrs[1]) > 4.7  # dense output O(h^5)
+
+
+@settings(max_examples=25, deadline=None)
+@given(
+    gamma_deg=st.floats(min_value=0.01, max_value=54.99),
+    speed=st.floats(min_value=0.05, max_value=1.2),
+    backward=st.booleans(),
+)
+def test_trajectories_stay_inside_until_their_last_point(snake, gamma_deg, speed, backward):
+    g = np.deg2rad(gamma_deg)
+    v0 = [[speed * np.cos(g), -speed * np.sin(g)]]
+    (tr,) = integrate(snake, PITCH, v0, t_max=15.0, backward=backward)
+    alpha = gl.angle_of_attack(tr.vx, tr.vz, PITCH)
+    lo, hi = snake.alpha_range
+    (bx0, bx1), (bz0, bz1) = DEFAULT_BOX
+    inside = (alpha >= lo - 1e-12) & (alpha <= hi + 1e-12) & (tr.vx >= bx0 - 1e-12) & (
+        tr.vx <= bx1 + 1e-12) & (tr.vz >= bz0 - 1e-12) & (tr.vz <= bz1 + 1e-12)
+    assert np.all(inside[:-1])
+    if tr.reason in ("alpha_range", "box"):
+        border = min(abs(alpha[-1] - lo), abs(alpha[-1] - hi), abs(tr.vx[-1] - bx0),
+                     abs(tr.vx[-1] - bx1), abs(tr.vz[-1] - bz0), abs(tr.vz[-1] - bz1))
+        assert border < 1e-9
+    else:
+        assert tr.reason == "t_max" and abs(tr.t[-1]) == pytest.approx(15.0)
