@@ -58,3 +58,20 @@ __all__ = [
     "tau_delta",
     "trace_determinant",
 ]
+
+# velocity polar diagrams (issue 3)
+from . import widgets  # noqa: E402
+from .integrate import Trajectory, integrate  # noqa: E402
+from .plotting.polar import plot_polar_diagram  # noqa: E402
+from .polar import GlideHistory, PolarDiagram, Separatrix, glide_history, polar_diagram  # noqa: E402
+
+__all__ += [
+    "GlideHistory",
+    "PolarDiagram",
+    "Separatrix",
+    "Trajectory",
+    "glide_history",
+    "integrate",
+    "plot_polar_diagram",
+    "polar_diagram",
+]

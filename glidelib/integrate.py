@@ -20,7 +20,7 @@ The layout follows SciPy's ``integrate._ivp``: the method is data (the
 Butcher tableau and the coefficients of its quartic dense output, class
 :class:`DormandPrince54`), one vectorised function takes a step
 (:func:`dopri_step`), and a driver (:func:`integrate`) controls step sizes,
-locates stopping events on the dense output by bisection, and packs the
+locates stopping events on the dense output (Illinois root finding), and packs the
 result into one frozen :class:`Trajectory` per initial condition.
 """
 
@@ -57,7 +57,7 @@ REASONS = {
 
 # a start this far outside a border (in the event function's units) still counts as on it
 _START_TOL = 1e-9
-_BISECTIONS = 52
+_ROOT_ITERATIONS = 60
 
 
 class DormandPrince54:
@@ -123,16 +123,18 @@ def dopri_step(rhs, y, f, h, method=DormandPrince54):
         The stages, for the dense output.
     """
     s = method.n_stages
-    k = np.empty((s + 1,) + y.shape)
+    m, d = y.shape
+    k = np.empty((s + 1, m, d))
     k[0] = f
+    flat = k.reshape(s + 1, m * d)
     hcol = h[:, None]
     for i in range(1, s):
-        dy = np.tensordot(method.A[i, :i], k[:i], axes=(0, 0))
+        dy = (method.A[i, :i] @ flat[:i]).reshape(m, d)
         k[i] = rhs(y + hcol * dy)
-    y_new = y + hcol * np.tensordot(method.B, k[:s], axes=(0, 0))
+    y_new = y + hcol * (method.B @ flat[:s]).reshape(m, d)
     f_new = rhs(y_new)
     k[s] = f_new
-    error = hcol * np.tensordot(method.E, k, axes=(0, 0))
+    error = hcol * (method.E @ flat).reshape(m, d)
     return y_new, f_new, error, k
 
 
@@ -313,9 +315,14 @@ def integrate(
 
     def rhs(y):
         ax, az = accel(y[:, 0], y[:, 1])
-        if d == 2:
-            return sign * np.stack([ax, az], axis=1)
-        return sign * np.stack([ax, az, y[:, 0], y[:, 1]], axis=1)
+        out = np.empty_like(y)
+        out[:, 0] = ax
+        out[:, 1] = az
+        if d == 4:
+            out[:, 2:] = y[:, :2]
+        if sign < 0:
+            np.negative(out, out=out)
+        return out
 
     # --- stopping events: g(y) >= 0 inside; stop where one turns negative
     names: list[str] = []
@@ -406,7 +413,8 @@ def integrate(
             y_end = y_new[ia].copy()
             if np.any(hit):
                 ih = np.flatnonzero(hit)
-                frac, which = _locate(events, ya[ia[ih]], ha[ia[ih]], k[:, ia[ih]], crossed[ih])
+                frac, which = _locate(events, ya[ia[ih]], ha[ia[ih]], k[:, ia[ih]], crossed[ih],
+                                      g_prev[active[ia[ih]]], g_new[ih])
                 y_end[ih] = _dense(ya[ia[ih]], ha[ia[ih]], k[:, ia[ih]], frac)
                 s_end[ih] = s_now[active[ia[ih]]] + frac * ha[ia[ih]]
                 for j, w in zip(ih, which):
@@ -474,21 +482,47 @@ def _initial_step(rhs, y, f, rtol, atol, t_max):
     return np.minimum(100 * h0, h1)
 
 
-def _locate(events, y0, h, k, crossed):
-    """First root in each step of the events that crossed, by bisection on the dense output.
+def _locate(events, y0, h, k, crossed, g0, g1, method=DormandPrince54):
+    """First crossing in each step of the events that turned negative, on the dense output.
+
+    The root of each crossing event is bracketed in the fraction ``s`` of the
+    step by ``g(0) >= 0 > g(1)`` and refined by the Illinois variant of
+    regula falsi (superlinear, never leaves the bracket), vectorised over all
+    crossings; the earliest root of each step wins.
 
     Returns the fraction of the step (m,) and the index of the event (m,).
     """
     m, n_ev = crossed.shape
-    lo = np.zeros((m, n_ev))
-    hi = np.ones((m, n_ev))
-    diag = np.arange(n_ev)
-    for _ in range(_BISECTIONS):
-        mid = 0.5 * (lo + hi)
-        g = events(_dense(y0, h, k, mid))[:, diag, diag]  # (m, n_ev)
-        inside = g >= 0
-        lo = np.where(inside, mid, lo)
-        hi = np.where(inside, hi, mid)
-    frac = np.where(crossed, hi, np.inf)
+    rows, cols = np.nonzero(crossed)
+    q = np.einsum("kmd,kj->mdj", k, method.P)[rows]  # (p, d, 4)
+    yy, hh = y0[rows], h[rows][:, None]
+
+    def g_at(sf):
+        powers = np.stack([sf, sf * sf, sf**3, sf**4], axis=-1)
+        y = yy + hh * np.einsum("pdj,pj->pd", q, powers)
+        return events(y)[np.arange(rows.size), cols]
+
+    a = np.zeros(rows.size)
+    b = np.ones(rows.size)
+    ga = np.maximum(g0[rows, cols], 0.0)
+    gb = g1[rows, cols]
+    for _ in range(_ROOT_ITERATIONS):
+        width = b - a
+        if np.all((np.abs(width) < 1e-15) | (np.abs(gb) < 1e-15)):
+            break
+        denom = gb - ga
+        c = np.where(denom != 0, b - gb * width / np.where(denom != 0, denom, 1.0), 0.5 * (a + b))
+        c = np.clip(c, np.minimum(a, b), np.maximum(a, b))
+        gc = g_at(c)
+        flip = gc * gb < 0
+        # Illinois: when the same end is kept twice, halve its value
+        ga = np.where(flip, gb, 0.5 * ga)
+        a = np.where(flip, b, a)
+        b, gb = c, gc
+        exact = gc == 0
+        a = np.where(exact, c, a)
+    root = b  # the latest iterate: |g| is at round-off level there
+    frac = np.full((m, n_ev), np.inf)
+    frac[rows, cols] = root
     which = np.argmin(frac, axis=1)
     return frac[np.arange(m), which], which
