@@ -139,8 +139,7 @@ class PitchPlayer:
 
     def __repr__(self) -> str:
         p = self.pitches_deg
-        return (f"PitchPlayer({self.glider!r}: {len(p)} frames, pitch {p[0]:g} to {p[-1]:g} deg, "
-                f"{len(self.html) / 1e6:.1f} MB of HTML)")
+        return f"PitchPlayer({self.glider!r}: {len(p)} frames, pitch {p[0]:g} to {p[-1]:g} deg)"
 
     @property
     def size_bytes(self) -> int:
