@@ -46,6 +46,7 @@ __all__ = [
     "settling",
     "VelocityGrid",
     "acceleration_grid",
+    "simulate_dimensional_glide",
 ]
 
 DEFAULT_BOX = ((0.0, 1.25), (-1.25, 0.0))
@@ -258,8 +259,8 @@ class Settling:
 
     def __repr__(self) -> str:
         return (f"Settling(within {100 * self.fraction:g}% of the equilibrium velocity after t = "
-                f"{self.time:.3f}, x = {self.distance:.3f}, height loss {self.height_loss:.3f}; glide angle "
-                f"first in the band at t = {self.band_entry:.3f}, stays from t = {self.band_stay:.3f})")
+                f"{self.time:.2f}, x = {self.distance:.2f}, height loss {self.height_loss:.2f}; glide angle "
+                f"first in the band at t = {self.band_entry:.2f}, stays from t = {self.band_stay:.2f})")
 
 
 def settling(traj: GlideTrajectory, eq: Equilibrium, fraction: float = 0.05) -> Settling:
@@ -314,3 +315,39 @@ def acceleration_grid(curves: AeroCurves, pitch: float, box=DEFAULT_BOX, n: int 
     with np.errstate(invalid="ignore", divide="ignore"):
         acc = acceleration_magnitude(curves, pitch, vx, vz, outside="nan")
     return VelocityGrid(vx, vz, acc)
+
+
+def simulate_dimensional_glide(curves: AeroCurves, pitch: float, mass: float, area: float, vx0: float, vz0: float,
+                               t_max: float, num: int = 3001, rho: float = 1.204, g: float = 9.81,
+                               rtol: float = 1e-10, atol: float = 1e-12) -> GlideTrajectory:
+    r"""Integrate the dimensional equations of motion, in SI units, as an independent check of the rescaling.
+
+    :math:`m\,\dot{\mathbf v} = \tfrac12\rho S |\mathbf v| \big(C_L(-v_z, v_x) - C_D(v_x, v_z)\big) - m g\,\mathbf e_z`
+    (lift normal to the velocity, drag against it). With the units of
+    supplement (2.1) this becomes the rescaled system of
+    :func:`simulate_glide`; the chord does not appear.
+
+    Parameters
+    ----------
+    mass : kg; area : m^2; vx0, vz0 : m/s; t_max : s; rho : kg/m^3; g : m/s^2.
+
+    Returns
+    -------
+    GlideTrajectory
+        In SI units (s, m/s, m).
+    """
+    k = 0.5 * rho * area / mass
+
+    def rhs(t, y):
+        vx, vz = y[0], y[1]
+        v = np.hypot(vx, vz)
+        a = glide_angle(vx, vz) + pitch
+        cl = curves.cl(a, outside="extrapolate")
+        cd = curves.cd(a, outside="extrapolate")
+        return [k * v * (-cl * vz - cd * vx), k * v * (cl * vx - cd * vz) - g, vx, vz]
+
+    sol = solve_ivp(rhs, (0.0, float(t_max)), [float(vx0), float(vz0), 0.0, 0.0], method="RK45",
+                    rtol=rtol, atol=atol, dense_output=True)
+    t = np.linspace(0.0, float(t_max), int(num))
+    y = sol.sol(t)
+    return GlideTrajectory(t, y[0], y[1], y[2], y[3], "time")

@@ -106,3 +106,17 @@ def test_acceleration_grid_vanishes_only_near_the_equilibrium():
     low = grid.accel < 0.1
     assert np.all(np.hypot(grid.vx[low] - eq.vx, grid.vz[low] - eq.vz) < 0.2)
     assert 0 < grid.area_below(0.1) < 0.1
+
+
+@settings(max_examples=10, deadline=None)
+@given(st.floats(0.005, 2.0), st.floats(0.02, 0.3), st.floats(0.001, 0.5), st.floats(0.0, 1.2), st.floats(-1.2, 0.0))
+def test_dimensional_glide_is_the_rescaled_glide_in_si_units(mass, chord, area, vx0, vz0):
+    # the rescaling of supplement (2.1) turns the SI equations into the rescaled ones
+    sc = gl.GlideScales.from_animal(mass, chord, area)
+    hat = constant.simulate_glide(SOCHA, 0.1, vx0, vz0, t_max=10, num=501)
+    si = constant.simulate_dimensional_glide(SOCHA, 0.1, mass, area, *sc.to_dimensional([vx0, vz0], "velocity"),
+                                             t_max=float(sc.to_dimensional(10, "time")), num=501)
+    np.testing.assert_allclose(si.vx / sc.velocity, hat.vx, atol=1e-7)
+    np.testing.assert_allclose(si.vz / sc.velocity, hat.vz, atol=1e-7)
+    np.testing.assert_allclose(si.x / sc.length, hat.x, atol=1e-7)
+    np.testing.assert_allclose(si.z / sc.length, hat.z, atol=1e-7)
