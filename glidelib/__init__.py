@@ -28,6 +28,17 @@ from .model import (
     polar_rhs,
 )
 from .scaling import GlideScales, epsilon, epsilon_from_wing_loading
+from . import constant, fit_report, scaling_table, stability
+from .constant import node_focus_boundary, simulate_glide
+from .scaling_table import epsilon_table
+from .stability import (
+    check_criteria,
+    derive_equilibrium_jacobian,
+    saddle_criterion,
+    stability_along_branch,
+    stability_criterion,
+    stable_equilibrium_criterion,
+)
 
 __version__ = "0.1.0"
 
@@ -45,16 +56,25 @@ __all__ = [
     "angle_of_attack",
     "cartesian_jacobian",
     "cartesian_rhs",
+    "check_criteria",
     "classify",
+    "derive_equilibrium_jacobian",
     "epsilon",
     "epsilon_from_wing_loading",
+    "epsilon_table",
     "equilibria",
     "equilibrium_at",
     "glide_angle",
     "gliders",
     "load_glider",
+    "node_focus_boundary",
     "polar_jacobian",
     "polar_rhs",
+    "saddle_criterion",
+    "simulate_glide",
+    "stability_along_branch",
+    "stability_criterion",
+    "stable_equilibrium_criterion",
     "tau_delta",
     "trace_determinant",
 ]
