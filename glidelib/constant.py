@@ -220,7 +220,7 @@ def in_equilibrium_band(vx, vz, gamma_star: float, fraction: float = 0.05):
 
 
 def near_equilibrium(vx, vz, eq: Equilibrium, fraction: float = 0.05):
-    """True where the velocity vector is within ``fraction`` of the equilibrium speed of it: |v - v*| <= f |v*|."""
+    """True where the velocity is within ``fraction`` of the equilibrium speed of ``eq``: ``|v - v*| <= fraction * |v*|``."""
     return np.hypot(np.asarray(vx) - eq.vx, np.asarray(vz) - eq.vz) <= fraction * eq.v
 
 
@@ -283,7 +283,7 @@ def settling(traj: GlideTrajectory, eq: Equilibrium, fraction: float = 0.05) -> 
 
 @dataclass(frozen=True)
 class VelocityGrid:
-    """The acceleration magnitude |a| (in g) on a grid of rescaled velocities.
+    """The acceleration magnitude ``|a|`` (in g) on a grid of rescaled velocities.
 
     Attributes
     ----------
@@ -298,7 +298,7 @@ class VelocityGrid:
     accel: np.ndarray = field(repr=False)
 
     def area_below(self, threshold: float) -> float:
-        """Area of velocity space (rescaled units^2) where |a| < threshold."""
+        """Area of velocity space (rescaled units^2) where ``|a| < threshold``."""
         dvx = self.vx[0, 1] - self.vx[0, 0]
         dvz = self.vz[1, 0] - self.vz[0, 0]
         return float(np.sum(self.accel < threshold) * abs(dvx * dvz))
