@@ -17,13 +17,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
+import sympy as sp
 
 from . import data
 from .scaling import G, RHO_AIR, GlideScales
 from .scaling import epsilon as _epsilon_from_area
 from .scaling import epsilon_from_wing_loading as _epsilon_from_wing_loading
 
-__all__ = ["EpsilonTable", "epsilon_table", "AVERAGE_SQUIRREL", "average_squirrel_scales"]
+__all__ = ["EpsilonTable", "epsilon_table", "AVERAGE_SQUIRREL", "average_squirrel_scales",
+           "RescalingDerivation", "derive_rescaled_units"]
 
 #: the 2017 analysis' average "equivalent" northern flying squirrel (supplement §4):
 #: mass (kg), planform area (m^2), chord (m), air density (kg/m^3), g (m/s^2)
@@ -145,4 +147,62 @@ def epsilon_table(rho: float = RHO_AIR, g: float = G) -> EpsilonTable:
         mass=mass, wing_loading=ws, chord=chord, area=area, epsilon=eps,
         epsilon_from_area=e_area, epsilon_from_wing_loading=e_ws,
         implied_rho=2 * ws * eps / (g * chord), loading_ratio=ratio, rho=float(rho), g=float(g),
+    )
+
+
+@dataclass(frozen=True)
+class RescalingDerivation:
+    """The units that remove every parameter from the equations of motion, derived with SymPy.
+
+    Attributes
+    ----------
+    symbols : dict
+        ``m, S, c, rho, g, W_S, epsilon`` (all positive).
+    time, velocity, length : sympy.Expr
+        The units T, L/T and L in terms of ``m, S, rho, g``.
+    time_eps, velocity_eps, length_eps : sympy.Expr
+        The same in terms of chord and epsilon (supplement 2.1).
+    time_ws, velocity_ws, length_ws : sympy.Expr
+        The same in terms of the wing loading (supplement 2.5-2.6).
+    """
+
+    symbols: dict = field(repr=False)
+    time: sp.Expr
+    velocity: sp.Expr
+    length: sp.Expr
+    time_eps: sp.Expr
+    velocity_eps: sp.Expr
+    length_eps: sp.Expr
+    time_ws: sp.Expr
+    velocity_ws: sp.Expr
+    length_ws: sp.Expr
+
+
+def derive_rescaled_units() -> RescalingDerivation:
+    r"""Derive the rescaled units of (2.1) and their wing-loading form (2.5)-(2.6).
+
+    In SI units :math:`\dot{\mathbf v} = k|\mathbf v|(C_L\mathbf v^\perp - C_D\mathbf v) - g\mathbf e_z`
+    with :math:`k = \rho S/2m`.  With :math:`\mathbf v = V\hat{\mathbf v}` and
+    :math:`t = T\hat t` the equation becomes
+    :math:`\hat{\mathbf v}' = kTV|\hat{\mathbf v}|(\dots) - (gT/V)\mathbf e_z`;
+    it is free of parameters when :math:`kTV = 1` and :math:`gT/V = 1`,
+    which SymPy solves for T and V. The length unit is L = V T.  Then
+    :math:`\epsilon = \rho c S/2m` (2.4) and :math:`W_S = mg/S` are substituted.
+    """
+    m, S, c, rho, g, ws, eps = sp.symbols("m S c rho g W_S epsilon", positive=True)
+    T, V = sp.symbols("T V", positive=True)
+    k = rho * S / (2 * m)
+    (sol,) = sp.solve([sp.Eq(k * T * V, 1), sp.Eq(g * T / V, 1)], [T, V], dict=True)
+    t_unit, v_unit = sol[T], sol[V]
+    l_unit = sp.simplify(t_unit * v_unit)
+    # express with epsilon: S = 2 m epsilon / (rho c); with wing loading: m = W_S S / g
+    to_eps = {S: 2 * m * eps / (rho * c)}
+    to_ws = {m: ws * S / g}
+    return RescalingDerivation(
+        symbols=dict(m=m, S=S, c=c, rho=rho, g=g, W_S=ws, epsilon=eps),
+        time=t_unit, velocity=v_unit, length=l_unit,
+        time_eps=sp.simplify(t_unit.subs(to_eps)), velocity_eps=sp.simplify(v_unit.subs(to_eps)),
+        length_eps=sp.simplify(l_unit.subs(to_eps)),
+        time_ws=sp.simplify(t_unit.subs(to_ws)), velocity_ws=sp.simplify(v_unit.subs(to_ws)),
+        length_ws=sp.simplify(l_unit.subs(to_ws)),
     )

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import sympy as sp
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -70,3 +71,23 @@ def test_average_squirrel():
 def test_the_two_forms_of_2_4_agree(mass, chord, area):
     ws = gl.scaling.wing_loading(mass, area)
     assert gl.epsilon(mass, chord, area) == pytest.approx(gl.epsilon_from_wing_loading(ws, chord), rel=1e-12)
+
+
+def test_derived_units_remove_the_parameters_and_match_glidescales():
+    d = scaling_table.derive_rescaled_units()
+    s = d.symbols
+    # the units agree with each other: L = V T, V = g T
+    assert sp.simplify(d.length - d.velocity * d.time) == 0
+    assert sp.simplify(d.velocity - s["g"] * d.time) == 0
+    # numerically, with the average squirrel, against GlideScales (an independent implementation)
+    sq = scaling_table.AVERAGE_SQUIRREL
+    vals = {s["m"]: sq["mass"], s["S"]: sq["area"], s["rho"]: sq["rho"], s["g"]: sq["g"], s["c"]: sq["chord"]}
+    sc = scaling_table.average_squirrel_scales()
+    assert float(d.time.subs(vals)) == pytest.approx(sc.time, rel=1e-12)
+    assert float(d.length.subs(vals)) == pytest.approx(sc.length, rel=1e-12)
+    assert float(d.velocity.subs(vals)) == pytest.approx(sc.velocity, rel=1e-12)
+    vals_eps = {s["c"]: sq["chord"], s["epsilon"]: sc.epsilon, s["g"]: sq["g"]}
+    assert float(d.time_eps.subs(vals_eps)) == pytest.approx(sc.time, rel=1e-12)
+    ws = gl.scaling.wing_loading(sq["mass"], sq["area"], sq["g"])
+    vals_ws = {s["W_S"]: ws, s["rho"]: sq["rho"], s["g"]: sq["g"]}
+    assert float(d.length_ws.subs(vals_ws)) == pytest.approx(sc.length, rel=1e-12)

@@ -1,0 +1,30 @@
+"""Tests of glidelib.fit_report: the fit table of the introduction."""
+
+import numpy as np
+import pytest
+
+import glidelib as gl
+from glidelib import fit_report
+from glidelib.gliders import FIT_SETTINGS
+
+
+@pytest.mark.parametrize("name", list(FIT_SETTINGS))
+def test_residuals_respect_the_smoothing_factor(name):
+    # FITPACK chooses the smoothest spline whose sum of squared residuals is at most s
+    row = fit_report.fit_summary(name)
+    assert row.n_cl * row.rms_cl**2 <= row.s_cl * (1 + 1e-3) + 1e-20
+    assert row.n_cd * row.rms_cd**2 <= row.s_cd * (1 + 1e-3) + 1e-20
+    g = gl.load_glider(name)
+    res = g.cl - g.curves.cl(g.alpha_cl, outside="extrapolate")
+    assert row.rms_cl == pytest.approx(np.sqrt(np.mean(res**2)), rel=1e-12, abs=1e-15)
+    assert (row.alpha_min_deg, row.alpha_max_deg) == pytest.approx(g.curves.alpha_range_deg)
+    assert row.k == FIT_SETTINGS[name].k
+
+
+def test_interpolating_fit_has_no_residual():
+    row = fit_report.fit_summary("dragonfly")
+    assert row.s_cl == 0 and row.rms_cl < 1e-12 and row.rms_cd < 1e-12
+
+
+def test_fit_table_lists_the_catalogue():
+    assert [r.name for r in fit_report.fit_table()] == list(FIT_SETTINGS)
