@@ -120,7 +120,7 @@ FIT_SETTINGS: dict[str, FitSetting] = {
         k=3,
         s=(0.0, 0.0),
         pitches_deg=(-10.0, -25.0),
-        note="interpolating cubic spline through seven measured points",
+        note="interpolating cubic spline through eight measured points",
     ),
     "flying fish": FitSetting(
         source="Park & Choi (2010), Cypselurus hiraii model L2",
@@ -128,7 +128,7 @@ FIT_SETTINGS: dict[str, FitSetting] = {
         k=3,
         s=(0.001, 0.001),
         pitches_deg=(-10.0, -25.0),
-        note="cubic smoothing spline through twelve measured points",
+        note="cubic smoothing spline through thirteen measured points",
     ),
     "sugar glider (fur plate)": FitSetting(
         source="Nachtigall (1974), fur-covered flat plate",
