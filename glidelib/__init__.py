@@ -31,6 +31,17 @@ from .model import (
     polar_rhs,
 )
 from .scaling import GlideScales, epsilon, epsilon_from_wing_loading
+from . import constant, fit_report, scaling_table, stability
+from .constant import node_focus_boundary, simulate_glide
+from .scaling_table import epsilon_table
+from .stability import (
+    check_criteria,
+    derive_equilibrium_jacobian,
+    saddle_criterion,
+    stability_along_branch,
+    stability_criterion,
+    stable_equilibrium_criterion,
+)
 
 __version__ = "0.1.0"
 
@@ -59,16 +70,42 @@ __all__ = [
     "angle_of_attack",
     "cartesian_jacobian",
     "cartesian_rhs",
+    "check_criteria",
     "classify",
+    "derive_equilibrium_jacobian",
     "epsilon",
     "epsilon_from_wing_loading",
+    "epsilon_table",
     "equilibria",
     "equilibrium_at",
     "glide_angle",
     "gliders",
     "load_glider",
+    "node_focus_boundary",
     "polar_jacobian",
     "polar_rhs",
+    "saddle_criterion",
+    "simulate_glide",
+    "stability_along_branch",
+    "stability_criterion",
+    "stable_equilibrium_criterion",
     "tau_delta",
     "trace_determinant",
+]
+
+# velocity polar diagrams (issue 3)
+from . import widgets  # noqa: E402
+from .integrate import Trajectory, integrate  # noqa: E402
+from .plotting.polar import plot_polar_diagram  # noqa: E402
+from .polar import GlideHistory, PolarDiagram, Separatrix, glide_history, polar_diagram  # noqa: E402
+
+__all__ += [
+    "GlideHistory",
+    "PolarDiagram",
+    "Separatrix",
+    "Trajectory",
+    "glide_history",
+    "integrate",
+    "plot_polar_diagram",
+    "polar_diagram",
 ]
