@@ -677,18 +677,26 @@ def monodromy(curves: AeroCurves, cycle: LimitCycle, rtol: float = 1e-11, atol: 
 
 @dataclass(frozen=True)
 class BruteForceCycle:
-    """Glide-angle extremes after a long backward (or forward) integration: the 2017 method."""
+    """Glide-angle extremes after a long backward (or forward) integration: the 2017 method.
+
+    ``left_data_at`` is the time at which the run left the valid angle-of-attack
+    range (NaN if it did not); the extremes are then NaN: no cycle was found.
+    """
 
     pitch: float
     gamma_min: float
     gamma_max: float
     duration: float
+    left_data_at: float = float("nan")
 
     @property
     def gamma_amplitude(self) -> float:
         return 0.5 * (self.gamma_max - self.gamma_min)
 
     def __repr__(self) -> str:
+        if np.isfinite(self.left_data_at):
+            return (f"BruteForceCycle(pitch {np.rad2deg(self.pitch):.4f} deg: left the data range after "
+                    f"{self.left_data_at:.4g} of {self.duration:g} time units)")
         return (
             f"BruteForceCycle(pitch {np.rad2deg(self.pitch):.4f} deg, gamma {np.rad2deg(self.gamma_min):.3f} "
             f"to {np.rad2deg(self.gamma_max):.3f} deg after {self.duration:g} time units)"
@@ -713,9 +721,10 @@ def backward_integration_cycle(
     from near the equilibrium for ``duration`` time units (150 in the 2017
     analysis) approaches it, if it is slow enough to converge; the extremes
     are taken over the last ``tail`` fraction of the run, sampled at
-    ``samples`` times (dense output). Used as the
-    baseline of ``benchmarks/bench_hopf.py`` and for the comparison with the
-    2017 result.
+    ``samples`` times (dense output). The run stops if the angle of attack
+    leaves the curves' valid range (recorded in ``left_data_at``). Used as
+    the baseline of ``benchmarks/bench_hopf.py`` and for the comparison with
+    the 2017 result.
 
     Parameters
     ----------
@@ -723,15 +732,28 @@ def backward_integration_cycle(
         Initial (gamma, v), e.g. just off the equilibrium.
     """
     sign = -1.0 if backward else 1.0
+    lo, hi = curves.alpha_range
 
     def rhs(_, y):
         g = np.array([y[0]])
         f, _, _ = _field(curves, pitch, g, np.array([y[1]]))
         return sign * f[:, 0]
 
+    def leave_low(_, y):
+        return y[0] + pitch - lo
+
+    def leave_high(_, y):
+        return hi - (y[0] + pitch)
+
+    leave_low.terminal = leave_high.terminal = True
+    events = [e for e, edge in ((leave_low, lo), (leave_high, hi)) if np.isfinite(edge)]
     t_eval = np.linspace((1 - tail) * duration, duration, int(samples))
     sol = solve_ivp(rhs, (0.0, duration), np.asarray(start, float), method="DOP853", rtol=rtol, atol=atol,
-                    t_eval=t_eval)
+                    t_eval=t_eval, events=events or None)
+    if sol.status == 1:
+        left = min(float(te[0]) for te in sol.t_events if te.size)
+        return BruteForceCycle(pitch=float(pitch), gamma_min=float("nan"), gamma_max=float("nan"),
+                               duration=float(duration), left_data_at=left)
     g = sol.y[0]
     return BruteForceCycle(pitch=float(pitch), gamma_min=float(g.min()), gamma_max=float(g.max()),
                            duration=float(duration))
@@ -766,7 +788,7 @@ class CycleSweep:
         return (
             f"CycleSweep({self.source}: {p.size} cycles at pitches {p.min():.3f} to {p.max():.3f} deg, "
             f"{self.pitches_tried.size} pitches tried, glide-angle amplitude up to "
-            f"{np.rad2deg(self.gamma_amplitude.max()):.3f} deg)"
+            f"{np.rad2deg(np.nanmax(self.gamma_amplitude)):.3f} deg)"
         )
 
 
@@ -826,7 +848,7 @@ def brute_force_sweep(curves: AeroCurves, pitches, near_gamma: float, *, duratio
         except ValueError:
             continue
         out_p.append(p)
-        gmin.append(b.gamma_min)
+        gmin.append(b.gamma_min)  # NaN if the run left the data range
         gmax.append(b.gamma_max)
     return CycleSweep(pitch=np.array(out_p), gamma_min=np.array(gmin), gamma_max=np.array(gmax),
                       pitches_tried=np.atleast_1d(np.asarray(pitches, dtype=float)),

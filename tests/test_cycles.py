@@ -139,3 +139,13 @@ def test_2017_sweep_loads_and_comparison_with_brute_force():
     # close to the Hopf point 150 time units are far too short: the brute force is not yet on the cycle
     near = brute_force_sweep(curves, br.pitch[[3]], br.hopf.gamma, duration=150.0)
     assert compare_with_sweep(br, near).amplitude_difference[0] < -1e-3
+
+
+def test_brute_force_run_that_leaves_the_data_says_so():
+    curves = hopf_curves(0.0)
+    pitch = np.deg2rad(7.5)  # below the end of the stable-cycle branch: the focus repels, nothing holds the glide
+    eq = min(gl.equilibria(curves, pitch), key=lambda e: abs(e.gamma - 0.29))
+    assert eq.kind == "unstable focus"
+    run = backward_integration_cycle(curves, pitch, (eq.gamma + 1e-3, eq.v), duration=400.0, backward=False)
+    assert 0 < run.left_data_at < 400 and np.isnan(run.gamma_amplitude)
+    assert "left the data range" in repr(run)
