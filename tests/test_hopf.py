@@ -157,3 +157,13 @@ def test_sugar_glider_hopf_and_bad_input():
         hopf_analysis(curves, hp.alpha - 0.1)
     with pytest.raises(ValueError):
         hopf_analysis(curves, float("nan"))
+
+
+def test_629_is_the_positive_determinant_condition():
+    """(6.29): at a Hopf point det > 0 exactly when C_L lies outside the roots (C_D' +- sqrt(C_D'^2 + 8 C_D^2))/2."""
+    rng = np.random.default_rng(3)
+    cl0, cd0, cd1 = rng.uniform(-2, 2, 500), rng.uniform(0.01, 1.5, 500), rng.uniform(-2, 2, 500)
+    w2 = sp.lambdify((sym.CL[0], sym.CD[0], sym.CD[1], sym.V), sym.omega_squared())(cl0, cd0, cd1, 0.8)
+    root = np.sqrt(cd1**2 + 8 * cd0**2)
+    outside = (cl0 > 0.5 * (cd1 + root)) | (cl0 < 0.5 * (cd1 - root))
+    np.testing.assert_array_equal(w2 > 0, outside)
