@@ -28,11 +28,33 @@ from .model import (
     polar_rhs,
 )
 from .scaling import GlideScales, epsilon, epsilon_from_wing_loading
+from . import kinematics  # registers the "kinematic squirrel" glider
+from .kinematics import (
+    BinnedCoefficients,
+    KinematicCurves,
+    SquirrelTrial,
+    bin_coefficients,
+    bootstrap_curves,
+    kinematic_curves,
+    load_squirrel_trials,
+    moving_window_derivative,
+    select_trials,
+)
 
 __version__ = "0.1.0"
 
 __all__ = [
     "AeroCurves",
+    "BinnedCoefficients",
+    "KinematicCurves",
+    "SquirrelTrial",
+    "bin_coefficients",
+    "bootstrap_curves",
+    "kinematic_curves",
+    "kinematics",
+    "load_squirrel_trials",
+    "moving_window_derivative",
+    "select_trials",
     "DataFileError",
     "Equilibrium",
     "GlideScales",
