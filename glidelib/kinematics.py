@@ -961,6 +961,19 @@ class SyntheticGlide:
         )
 
 
+def _held(curves: AeroCurves):
+    """The curves continued by their edge values outside the valid range (a known 'truth' everywhere)."""
+    lo, hi = curves.alpha_range
+
+    def cl(alpha):
+        return curves.cl(np.clip(alpha, lo, hi))
+
+    def cd(alpha):
+        return curves.cd(np.clip(alpha, lo, hi))
+
+    return cl, cd
+
+
 def simulate_glide(
     curves: AeroCurves,
     position,
@@ -970,13 +983,11 @@ def simulate_glide(
     pitch: float = 0.0,
     params: SquirrelParameters = AVERAGE_SQUIRREL,
     trial: int = 0,
+    beyond: str = "hold",
     rtol: float = 1e-10,
-    atol: float = 1e-12,
+    atol: float = 1e-10,
 ) -> SyntheticGlide:
     """Integrate a dimensional glide with :func:`scipy.integrate.solve_ivp` and sample it at ``rate`` Hz.
-
-    The glide stops early (and the record ends) if the angle of attack
-    leaves the range of the curves.
 
     Parameters
     ----------
@@ -985,34 +996,51 @@ def simulate_glide(
         Initial (x, z) in m and (vx, vz) in m/s.
     duration : float
         Length of the record, s.
+    beyond : {'hold', 'stop'}
+        What happens when the angle of attack leaves the curves' range:
+        ``'hold'`` keeps C_L and C_D at their values at the nearer end of the
+        range (so the synthetic animal has known coefficients at every
+        angle, and the glide runs for the whole ``duration``); ``'stop'``
+        ends the record there.
     """
     from scipy.integrate import solve_ivp
 
+    if beyond not in ("hold", "stop"):
+        raise ValueError(f"beyond must be 'hold' or 'stop', got {beyond!r}")
     lo, hi = curves.alpha_range
-    a0 = -np.arctan2(velocity[1], velocity[0]) + pitch
-    if not lo <= a0 <= hi:
-        raise ValueError(
-            f"the launch angle of attack {np.rad2deg(a0):.2f} deg is outside the curves' range "
-            f"({np.rad2deg(lo):.2f} to {np.rad2deg(hi):.2f} deg)"
-        )
+    cl_f, cd_f = _held(curves)
+    k = 0.5 * params.rho * params.area / params.mass
 
     def rhs(_, s):
-        ax, az = glide_rhs(curves, s[2], s[3], pitch, params, outside="extrapolate")
-        return [s[2], s[3], ax, az]
+        vx, vz = s[2], s[3]
+        v = np.hypot(vx, vz)
+        alpha = -np.arctan2(vz, vx) + pitch
+        cl, cd = cl_f(alpha), cd_f(alpha)
+        return [vx, vz, k * v * (-cl * vz - cd * vx), k * v * (cl * vx - cd * vz) - params.g]
 
-    def leave_low(_, s):
-        return -np.arctan2(s[3], s[2]) + pitch - lo
+    events = ()
+    if beyond == "stop":
+        a0 = -np.arctan2(velocity[1], velocity[0]) + pitch
+        if not lo <= a0 <= hi:
+            raise ValueError(
+                f"the launch angle of attack {np.rad2deg(a0):.2f} deg is outside the curves' range "
+                f"({np.rad2deg(lo):.2f} to {np.rad2deg(hi):.2f} deg)"
+            )
 
-    def leave_high(_, s):
-        return hi - (-np.arctan2(s[3], s[2]) + pitch)
+        def leave_low(_, s):
+            return -np.arctan2(s[3], s[2]) + pitch - lo
 
-    for ev in (leave_low, leave_high):
-        ev.terminal = True
-        ev.direction = -1
+        def leave_high(_, s):
+            return hi - (-np.arctan2(s[3], s[2]) + pitch)
+
+        for ev in (leave_low, leave_high):
+            ev.terminal = True
+            ev.direction = -1
+        events = (leave_low, leave_high)
     t_eval = np.arange(int(np.floor(duration * rate + 1e-9)) + 1) / rate
     sol = solve_ivp(
         rhs, (0.0, t_eval[-1]), [position[0], position[1], velocity[0], velocity[1]],
-        method="DOP853", t_eval=t_eval, events=(leave_low, leave_high), rtol=rtol, atol=atol,
+        method="DOP853", t_eval=t_eval, events=events or None, rtol=rtol, atol=atol,
     )
     if sol.status < 0:
         raise RuntimeError(f"the glide simulation failed: {sol.message}")
@@ -1026,23 +1054,18 @@ def synthetic_trials(
     rate: float = 125.0,
     params: SquirrelParameters = AVERAGE_SQUIRREL,
 ) -> tuple[SyntheticGlide, ...]:
-    """One noise-free synthetic glide per real trial, launched like it.
+    """One noise-free synthetic glide per real trial, launched like it (pitch 0).
 
     Each starts at the trial's first recorded position with the trial's
-    smoothed first velocity and lasts as long as the record; if the launch
-    glide angle lies beyond the curves' range, it is clipped into it
-    (keeping the speed).
+    smoothed first velocity and lasts as long as the record.  Outside the
+    curves' range the coefficients are held at their edge values
+    (``beyond='hold'`` of :func:`simulate_glide`).
     """
-    lo, hi = curves.alpha_range
-    out = []
-    for s in smoothed:
-        speed = float(np.hypot(s.vx[0], s.vz[0]))
-        gamma0 = float(np.clip(-np.arctan2(s.vz[0], s.vx[0]), lo + 1e-6, hi - 1e-6))
-        vel = (speed * np.cos(gamma0), -speed * np.sin(gamma0))
-        out.append(
-            simulate_glide(curves, (s.x[0], s.z[0]), vel, float(s.t[-1] - s.t[0]), rate, 0.0, params, s.trial)
-        )
-    return tuple(out)
+    return tuple(
+        simulate_glide(curves, (s.x[0], s.z[0]), (s.vx[0], s.vz[0]), float(s.t[-1] - s.t[0]), rate, 0.0,
+                       params, s.trial)
+        for s in smoothed
+    )
 
 
 def add_position_noise(glides: Sequence[SyntheticGlide], sigma: float, rng) -> tuple[SyntheticGlide, ...]:
@@ -1062,7 +1085,8 @@ class RecoveryTable:
     """Recovered against true coefficients per glide-angle bin for synthetic glides.
 
     The truth is the known curve at the bin's mean (recovered) glide angle,
-    which is where the spline of :func:`fit_kinematic_curves` puts the bin.
+    which is where the spline of :func:`fit_kinematic_curves` puts the bin
+    (held at its edge value beyond the curves' range, as in the simulation).
 
     Attributes
     ----------
@@ -1132,9 +1156,9 @@ def recovery_table(
     smoothed = [smooth_trial(g, window) for g in noisy]
     samples = coefficient_samples(smoothed, params)
     b = bin_coefficients(samples, edges=edges)
+    cl_f, cd_f = _held(curves)  # the synthetic animal's coefficients at every angle
     g = b.gamma_mean
-    cl_t = curves.cl(g, outside="nan")
-    cd_t = curves.cd(g, outside="nan")
+    cl_t, cd_t = cl_f(g), cd_f(g)
     return RecoveryTable(b, cl_t, cd_t, cl_t / cd_t, int(window), float(noise))
 
 

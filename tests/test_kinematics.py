@@ -1,0 +1,356 @@
+"""Tests of glidelib.kinematics: trials, filters, the moving window, force balance, moments, curves."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import glidelib as gl
+from glidelib import kinematics as K
+from glidelib.errors import DataFileError
+
+
+@pytest.fixture(scope="module")
+def trials():
+    return gl.load_squirrel_trials()
+
+
+# ---------------------------------------------------------------- trials ----
+
+
+def test_frame_rate_rule(trials):
+    assert [K.frame_rate(n) for n in range(1, 10)] == [60.0] * 7 + [125.0] * 2
+    for tr in trials:
+        dt = np.diff(tr.t)
+        expected = 1 / 60 if tr.trial <= 7 else 1 / 125
+        np.testing.assert_allclose(dt, expected, rtol=1e-12)
+        assert tr.t[0] == 0.0
+    with pytest.raises(ValueError, match="numbered from 1"):
+        K.frame_rate(0)
+
+
+def test_all_sixty_trials_with_padding_removed(trials):
+    assert [tr.trial for tr in trials] == list(range(1, 61))
+    n = {tr.trial: tr.n for tr in trials}
+    # short records end in blanks then zeros; 41 and 48 run into the zero block; 19 fills the sheet
+    assert (n[1], n[7], n[8], n[19], n[41], n[48]) == (52, 31, 252, 314, 307, 310)
+    for tr in trials:
+        assert np.all(np.isfinite(tr.x)) and np.all(np.isfinite(tr.z))
+        assert not np.any((tr.x == 0) & (tr.z == 0))
+        assert tr.x.size == tr.z.size == tr.t.size
+
+
+def test_strip_padding_rules():
+    nan = np.nan
+    x = np.array([1.0, 2.0, 3.0, nan, nan, 0.0, 0.0])
+    z = np.array([-1.0, -2.0, -3.0, nan, nan, 0.0, 0.0])
+    xs, zs = K._strip_padding(x, z, 99)
+    np.testing.assert_array_equal(xs, [1, 2, 3])
+    np.testing.assert_array_equal(zs, [-1, -2, -3])
+    # zeros right after the data (no blanks) are padding too
+    xs, _ = K._strip_padding(np.array([1.0, 2.0, 0.0]), np.array([1.0, 2.0, 0.0]), 99)
+    assert xs.size == 2
+    # a zero in one coordinate only is a real position
+    xs, _ = K._strip_padding(np.array([1.0, 0.0]), np.array([1.0, -2.0]), 99)
+    assert xs.size == 2
+    with pytest.raises(DataFileError, match="empty cell inside"):
+        K._strip_padding(np.array([1.0, nan, 3.0]), np.array([1.0, nan, 3.0]), 99)
+    with pytest.raises(DataFileError, match="no positions"):
+        K._strip_padding(np.array([0.0, nan]), np.array([0.0, nan]), 99)
+
+
+# --------------------------------------------------------------- filters ----
+
+SUPPLEMENT_FILTER_TRIALS = [8, 15, 17, 19, 22, 23, 27, 29, 33, 34, 45, 46, 50, 54, 59]
+
+
+def test_filters_as_written(trials):
+    sel = K.trial_selection(trials)
+    x0 = np.array([tr.x[0] for tr in trials])
+    z0 = np.array([tr.z[0] for tr in trials])
+    xe = np.array([tr.x[-1] for tr in trials])
+    manual = np.array([tr.trial for tr in trials])[(x0 <= 3.8) & (np.abs(z0) <= 2) & (xe >= 16) & (xe <= 18.5)]
+    np.testing.assert_array_equal(sel.passed, manual)
+    assert [tr.trial for tr in gl.select_trials(trials)] == SUPPLEMENT_FILTER_TRIALS
+    # the supplement's 14: one fewer than the filters give
+    assert len(gl.select_trials(trials, exclude=[19])) == 14
+
+
+def test_filter_thresholds_are_arguments(trials):
+    wider = [tr.trial for tr in gl.select_trials(trials, max_start_x=4.2)]
+    assert wider == sorted(SUPPLEMENT_FILTER_TRIALS + [37, 38])
+    shorter = [tr.trial for tr in gl.select_trials(trials, end_x=(16.0, 17.5))]
+    assert 19 not in shorter and 22 not in shorter and 54 in shorter
+    with pytest.raises(ValueError, match="low < high"):
+        gl.select_trials(trials, end_x=(18.5, 16.0))
+
+
+# ------------------------------------------------------- moving window ------
+
+
+def naive_derivative(t, y, window):
+    h = window // 2
+    n = t.size
+    out = np.empty(n)
+    for i in range(n):
+        lo, hi = max(0, i - h), min(n, i + h + 1)
+        out[i] = np.polyfit(t[lo:hi], y[lo:hi], 1)[0]
+    return out
+
+
+@pytest.mark.parametrize("window", [3, 11, 81])
+def test_moving_window_matches_naive_loop(window):
+    rng = np.random.default_rng(1)
+    t = np.cumsum(rng.uniform(0.5, 1.5, 250)) / 125.0  # uneven spacing
+    y = np.sin(3 * t) * 5 + 0.05 * rng.standard_normal(t.size)
+    np.testing.assert_allclose(K.moving_window_derivative(t, y, window), naive_derivative(t, y, window),
+                               rtol=1e-9, atol=1e-9)
+
+
+def test_moving_window_exact_for_lines_and_quadratics():
+    t = np.arange(300) / 125.0
+    b, c = -2.5, 1.7
+    # a straight line: the slope everywhere, ends included
+    np.testing.assert_allclose(K.moving_window_derivative(t, 4.0 + b * t, 81), b, rtol=1e-10)
+    # a quadratic: in the interior the centred window gives y'(t_i) exactly ...
+    y = 0.3 + b * t + c * t**2
+    d = K.moving_window_derivative(t, y, 81)
+    np.testing.assert_allclose(d[40:-40], b + 2 * c * t[40:-40], rtol=1e-10, atol=1e-10)
+    # ... and at both ends the cut window [max(0, i-40), min(n-1, i+40)] gives y' at its own middle
+    n = t.size
+    i = np.r_[0:40, n - 40 : n]
+    lo, hi = np.maximum(i - 40, 0), np.minimum(i + 40, n - 1)
+    middle = 0.5 * (t[lo] + t[hi])
+    np.testing.assert_allclose(d[i], b + 2 * c * middle, rtol=1e-10, atol=1e-10)
+    # so the first sample's window is the half window of 41 samples: slope at t[20]
+    assert middle[0] == pytest.approx(t[20])
+    assert d[0] != pytest.approx(b + 2 * c * t[0])
+
+
+def test_moving_window_columns_independent():
+    t = np.arange(120) / 125.0
+    y = np.column_stack([t**2, np.cos(t)])
+    d = K.moving_window_derivative(t, y, 21)
+    for j in range(2):
+        np.testing.assert_allclose(d[:, j], K.moving_window_derivative(t, y[:, j], 21), rtol=1e-12)
+
+
+def test_too_short_trial_is_a_clear_error(trials):
+    t = np.arange(80) / 125.0
+    with pytest.raises(ValueError, match="80 samples, fewer than the moving window of 81"):
+        K.moving_window_derivative(t, t, 81)
+    short = next(tr for tr in trials if tr.trial == 7)  # 31 frames
+    with pytest.raises(ValueError, match="trial 7: the record has 31 samples"):
+        K.smooth_trial(short, 81)
+    assert K.smooth_trial(short, 31).vx.size == 31
+
+
+@pytest.mark.parametrize("window", [80, 1, 2.5, True])
+def test_bad_window(window):
+    with pytest.raises(ValueError, match="odd whole number"):
+        K.moving_window_derivative(np.arange(100.0), np.arange(100.0), window)
+
+
+def test_bad_samples():
+    t = np.arange(100.0)
+    with pytest.raises(ValueError, match="increase strictly"):
+        K.moving_window_derivative(t[::-1], t, 11)
+    y = t.copy()
+    y[5] = np.nan
+    with pytest.raises(ValueError, match="finite"):
+        K.moving_window_derivative(t, y, 11)
+
+
+# --------------------------------------------------------- force balance ----
+
+
+def test_force_balance_inverts_the_equations_of_motion():
+    rng = np.random.default_rng(3)
+    curves = gl.load_glider("kinematic squirrel").curves
+    lo, hi = curves.alpha_range
+    gamma = rng.uniform(lo, hi, 50)
+    v = rng.uniform(4, 9, 50)
+    vx, vz = v * np.cos(gamma), -v * np.sin(gamma)
+    ax, az = K.glide_rhs(curves, vx, vz)
+    g2, cl, cd = K.force_coefficients(vx, vz, ax, az)
+    np.testing.assert_allclose(g2, gamma, rtol=1e-13)
+    np.testing.assert_allclose(cl, curves.cl(gamma), rtol=1e-11)
+    np.testing.assert_allclose(cd, curves.cd(gamma), rtol=1e-11)
+
+
+def test_symbolic_force_balance_matches_lift_drag():
+    import sympy as sp
+
+    expr = K.symbolic_force_balance()
+    m, g, ax, az, gam = sp.symbols("m g a_x a_z gamma", real=True)
+    vals = {m: 0.0927, g: 9.81, ax: -1.3, az: 2.1, gam: 0.4}
+    vx, vz = 7 * np.cos(0.4), -7 * np.sin(0.4)
+    lift, drag = K.lift_drag(vx, vz, -1.3, 2.1)
+    assert float(expr["F_L"].subs(vals)) == pytest.approx(float(lift), rel=1e-12)
+    assert float(expr["F_D"].subs(vals)) == pytest.approx(float(drag), rel=1e-12)
+
+
+def test_dimensional_rhs_is_the_rescaled_model():
+    curves = gl.load_glider("kinematic squirrel").curves
+    p = K.AVERAGE_SQUIRREL
+    vhat = np.array([0.6, 0.7]), np.array([-0.35, -0.45])
+    u = p.velocity_unit
+    ax, az = K.glide_rhs(curves, vhat[0] * u, vhat[1] * u, 0.05)
+    rx, rz = gl.cartesian_rhs(curves, 0.05, *vhat)
+    np.testing.assert_allclose(ax / p.g, rx, rtol=1e-12)
+    np.testing.assert_allclose(az / p.g, rz, rtol=1e-12)
+
+
+# --------------------------------------------------------------- moments ----
+
+
+@pytest.mark.parametrize("scale", [1.0, 0.5])
+def test_ratio_moments_against_monte_carlo(scale):
+    rng = np.random.default_rng(2017)
+    mean = np.array([1.8, 0.9])
+    sd = scale * np.array([0.14, 0.09])  # coefficients of variation ~ 0.08 and 0.1 (scale 1)
+    rho = 0.6
+    cov = np.array([[sd[0] ** 2, rho * sd[0] * sd[1]], [rho * sd[0] * sd[1], sd[1] ** 2]])
+    xy = rng.multivariate_normal(mean, cov, size=4_000_000)
+    r = xy[:, 0] / xy[:, 1]
+    m, v = K.ratio_moments(mean[0], mean[1], cov[0, 0], cov[1, 1], cov[0, 1])
+    se = r.std() / np.sqrt(r.size)  # 6e-5 (scale 1)
+    # second-order mean: truncation error O(cv^4), about 1e-4 at scale 1
+    assert abs(m - r.mean()) < 3e-4 * scale**2 + 3 * se
+    # the naive ratio of means is biased by much more than that
+    assert abs(mean[0] / mean[1] - r.mean()) > 20 * se
+    assert abs(mean[0] / mean[1] - r.mean()) > 5 * abs(m - r.mean())
+    # first-order variance: relative error O(cv^2), 5 % at scale 1, a quarter of that at scale 0.5
+    assert v == pytest.approx(r.var(), rel=0.07 * scale**2)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    mx=st.floats(0.2, 5), my=st.floats(0.2, 5), sx=st.floats(0.01, 1), sy=st.floats(0.01, 1),
+    rho=st.floats(-0.95, 0.95),
+)
+def test_symbolic_moments_equal_ratio_moments(mx, my, sx, sy, rho):
+    import sympy as sp
+
+    mean, var = _SYM
+    syms = sp.symbols("mu_X mu_Y var_X var_Y cov_XY")
+    f_mean = sp.lambdify(syms, mean)
+    f_var = sp.lambdify(syms, var)
+    args = (mx, my, sx**2, sy**2, rho * sx * sy)
+    m, v = K.ratio_moments(*args)
+    assert f_mean(*args) == pytest.approx(float(m), rel=1e-10)
+    assert f_var(*args) == pytest.approx(float(v), rel=1e-10, abs=1e-14)
+
+
+_SYM = K.symbolic_ratio_moments()
+
+
+# --------------------------------------------------------------- binning ----
+
+
+def test_binning_against_per_bin_loop():
+    rng = np.random.default_rng(5)
+    gamma = np.deg2rad(rng.uniform(5, 50, 3000))
+    cl = 2 - gamma + 0.1 * rng.standard_normal(gamma.size)
+    cd = 0.9 + 0.05 * rng.standard_normal(gamma.size)
+    b = gl.bin_coefficients(gamma, cl, cd)
+    edges = np.deg2rad(np.arange(10, 45, 2))
+    assert b.count.size == 17
+    np.testing.assert_allclose(b.edges, edges, rtol=1e-15)
+    for k in range(17):
+        sel = (gamma >= edges[k]) & (gamma < edges[k + 1])
+        assert b.count[k] == sel.sum()
+        assert b.cl_mean[k] == pytest.approx(cl[sel].mean(), rel=1e-12)
+        assert b.cd_std[k] == pytest.approx(cd[sel].std(ddof=1), rel=1e-10)
+        assert b.cov[k] == pytest.approx(np.cov(cl[sel], cd[sel])[0, 1], rel=1e-9)
+        assert b.gamma_mean[k] == pytest.approx(gamma[sel].mean(), rel=1e-12)
+        assert b.ratio_sample_mean[k] == pytest.approx((cl[sel] / cd[sel]).mean(), rel=1e-12)
+    assert b.count.sum() == ((gamma >= edges[0]) & (gamma < edges[-1])).sum()
+
+
+def test_empty_bins_are_nan():
+    b = gl.bin_coefficients(np.deg2rad([11.0, 11.5, 15.0]), [1.0, 2.0, 3.0], [1.0, 1.0, 1.0])
+    assert b.count[0] == 2 and b.count[2] == 1 and b.count[1] == 0
+    assert np.isnan(b.cl_mean[1]) and np.isnan(b.cl_std[2]) and b.cl_mean[2] == 3.0
+
+
+# ---------------------------------------------------------------- curves ----
+
+
+def test_kinematic_squirrel_registered_on_import():
+    assert "kinematic squirrel" in gl.gliders()
+    g = gl.load_glider("kinematic squirrel")
+    assert g.pitches_deg == (0.0, 6.0)
+    lo, hi = g.curves.alpha_range_deg
+    kc = gl.kinematic_curves()
+    assert kc.trials == tuple(SUPPLEMENT_FILTER_TRIALS)
+    b = kc.binned
+    assert lo == pytest.approx(np.rad2deg(b.gamma_mean[0])) and hi == pytest.approx(np.rad2deg(b.gamma_mean[-1]))
+    # the smoothing spline stays close to the bin means (s = 1e-4 is small)
+    np.testing.assert_allclose(g.curves.cl(b.gamma_mean), b.cl_mean, atol=0.01)
+    np.testing.assert_allclose(g.curves.cd(b.gamma_mean), b.cd_mean, atol=0.01)
+
+
+def test_pitch0_equilibrium_stable_and_pitch6_unstable():
+    c = gl.load_glider("kinematic squirrel").curves
+    e0 = gl.equilibria(c, 0.0)
+    e6 = gl.equilibria(c, np.deg2rad(6))
+    assert len(e0) == 1 and e0[0].is_stable
+    assert len(e6) == 1 and not e6[0].is_stable  # a Hopf bifurcation between (paper §6)
+    # equilibrium condition (6.2) on the fitted curves
+    e = e0[0]
+    assert e.v**2 * c.cd(e.alpha) == pytest.approx(np.sin(e.gamma), rel=1e-10)
+
+
+def test_fit_needs_enough_bins():
+    b = gl.bin_coefficients(np.deg2rad([11.0, 11.5, 15.0, 15.2]), [1.0, 2.0, 3.0, 3.0], [1.0, 1.0, 1.0, 1.0])
+    with pytest.raises(ValueError, match="needs at least 4"):
+        K.fit_kinematic_curves(b)
+
+
+# ------------------------------------------------- synthetic and bootstrap ----
+
+
+def test_synthetic_noise_free_recovery_with_short_window(trials):
+    curves = gl.load_glider("kinematic squirrel").curves
+    sm = [K.smooth_trial(tr) for tr in gl.select_trials(trials)[:4]]
+    syn = K.synthetic_trials(curves, sm)
+    assert [s.n for s in syn] == [s.t.size for s in sm]
+    r = K.recovery_table(curves, syn, window=11)
+    el, ed, er = r.rms_relative_error()
+    # the short window is biased only where its cut ends meet the start and end of a record
+    assert el < 0.02 and ed < 0.02 and er < 0.02
+    # the long window of the supplement is biased by several per cent
+    assert K.recovery_table(curves, syn, window=81).rms_relative_error()[0] > 2 * el
+
+
+def test_simulated_glide_follows_solve_ivp_reference():
+    from scipy.integrate import solve_ivp
+
+    curves = gl.load_glider("kinematic squirrel").curves
+    g = K.simulate_glide(curves, (0.0, 0.0), (7.0, -4.0), 1.0, beyond="stop")
+
+    def rhs(_, s):
+        ax, az = K.glide_rhs(curves, s[2], s[3], outside="extrapolate")
+        return [s[2], s[3], ax, az]
+
+    ref = solve_ivp(rhs, (0, g.t[-1]), [0, 0, 7, -4], method="Radau", t_eval=g.t, rtol=1e-11, atol=1e-12)
+    np.testing.assert_allclose(g.x, ref.y[0], atol=1e-7)
+    np.testing.assert_allclose(g.vz, ref.y[3], atol=1e-7)
+
+
+def test_bootstrap_seeded_and_progress():
+    s = K.kinematic_samples()
+    calls = []
+    a = K.bootstrap_curves(s, 20, seed=4, progress=lambda d, n: calls.append((d, n)), every=8)
+    b = K.bootstrap_curves(s, 20, seed=4)
+    assert calls == [(8, 20), (16, 20), (20, 20)]
+    np.testing.assert_array_equal(a.gamma_star, b.gamma_star)
+    lo, hi = a.band("cl")
+    c = gl.load_glider("kinematic squirrel").curves
+    inside = c.in_range(a.alpha) & np.isfinite(lo)
+    # the full-data curve lies inside (or on) the bootstrap band almost everywhere
+    ok = (c.cl(a.alpha[inside]) >= lo[inside] - 0.02) & (c.cl(a.alpha[inside]) <= hi[inside] + 0.02)
+    assert ok.mean() > 0.9
+    with pytest.raises(ValueError):
+        K.bootstrap_curves(s, 0)
