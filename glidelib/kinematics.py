@@ -966,10 +966,10 @@ def _held(curves: AeroCurves):
     lo, hi = curves.alpha_range
 
     def cl(alpha):
-        return curves.cl(np.clip(alpha, lo, hi))
+        return curves.cl(np.clip(alpha, lo, hi), outside="nan")
 
     def cd(alpha):
-        return curves.cd(np.clip(alpha, lo, hi))
+        return curves.cd(np.clip(alpha, lo, hi), outside="nan")
 
     return cl, cd
 
