@@ -59,11 +59,13 @@ __all__ = [
     "CoefficientSamples",
     "coefficient_samples",
     "ratio_moments",
+    "ratio_moments_monte_carlo",
     "glide_angle_bins",
     "BinnedCoefficients",
     "bin_coefficients",
     "KinematicCurves",
     "fit_kinematic_curves",
+    "per_trial_curves",
     "kinematic_curves",
     "kinematic_samples",
     "SyntheticGlide",
@@ -506,6 +508,11 @@ class SmoothedTrial:
     def speed(self) -> np.ndarray:
         return np.hypot(self.vx, self.vz)
 
+    def rescaled_velocity(self, params: "SquirrelParameters" = None):
+        """The velocity in the rescaled units of the model (2.1): (vx, vz) / sqrt(c g / epsilon)."""
+        u = (params or AVERAGE_SQUIRREL).velocity_unit
+        return self.vx / u, self.vz / u
+
     def __repr__(self) -> str:
         g = np.rad2deg(self.gamma)
         return (
@@ -651,6 +658,19 @@ def ratio_moments(mean_x, mean_y, var_x, var_y, cov_xy):
     mean = mx / my - cxy / my**2 + mx * vy / my**3
     var = vx / my**2 - 2.0 * mx * cxy / my**3 + mx**2 * vy / my**4
     return mean, var
+
+
+def ratio_moments_monte_carlo(mean_x, mean_y, var_x, var_y, cov_xy, n: int = 1_000_000, seed: int = 0):
+    """Monte-Carlo mean and variance of X/Y for bivariate normal (X, Y) with the given moments.
+
+    An independent check of :func:`ratio_moments` (seeded).  Returns
+    ``(mean, var, standard_error_of_mean)``.
+    """
+    rng = np.random.default_rng(seed)
+    cov = np.array([[var_x, cov_xy], [cov_xy, var_y]], dtype=float)
+    xy = rng.multivariate_normal([mean_x, mean_y], cov, size=int(n))
+    r = xy[:, 0] / xy[:, 1]
+    return float(r.mean()), float(r.var(ddof=1)), float(r.std(ddof=1) / np.sqrt(r.size))
 
 
 def glide_angle_bins(start_deg: float = 10.0, stop_deg: float = 44.0, step_deg: float = 2.0) -> np.ndarray:
@@ -860,6 +880,25 @@ def fit_kinematic_curves(
         binned.gamma_mean[use], binned.cl_mean[use], binned.cd_mean[use], k=k, s=s, label=label
     )
     return KinematicCurves(binned, curves, k, float(s), tuple(int(t) for t in trials), int(window))
+
+
+def per_trial_curves(
+    samples: CoefficientSamples, k: int = 3, s: float = 1e-4, min_count: int = 2, edges=None
+) -> dict[int, KinematicCurves]:
+    """Curves from each trial alone (bins and splines as for the pooled data; paper figure 7d, e).
+
+    Trials whose samples fill too few bins for a spline of degree ``k`` are left out.
+    """
+    out = {}
+    for t in samples.trials:
+        one = samples.of_trial(t)
+        binned = bin_coefficients(one, edges=edges)
+        try:
+            out[t] = fit_kinematic_curves(binned, k=k, s=s, min_count=min_count, trials=(t,),
+                                          label=f"kinematic squirrel, trial {t}")
+        except ValueError:
+            continue
+    return out
 
 
 def _pipeline(trials, window, edges, k, s, params) -> tuple[KinematicCurves, CoefficientSamples]:
