@@ -1212,7 +1212,13 @@ class RecoveryStudy:
         RMS relative error over bins, averaged over ``repeats`` noise draws.
     bins : ndarray (n_windows, n_noises)
         Mean number of bins with at least two samples.
+    gamma_star, trace_star : ndarray (n_windows, n_noises)
+        Median over the noise draws of the glide angle (rad) and Jacobian
+        trace (6.22) of the pitch-0 equilibrium of the curves refitted to
+        the recovered bins (the stable one if several).
     repeats : int
+    true_gamma_star, true_trace_star : float
+        The same for the true curves.
     """
 
     windows: np.ndarray
@@ -1221,15 +1227,23 @@ class RecoveryStudy:
     cd: np.ndarray
     ratio: np.ndarray
     bins: np.ndarray
+    gamma_star: np.ndarray
+    trace_star: np.ndarray
     repeats: int
+    true_gamma_star: float = float("nan")
+    true_trace_star: float = float("nan")
 
     def table(self) -> str:
-        rows = ["window  noise [cm]   C_L rms   C_D rms   L/D rms   bins"]
+        rows = [
+            f"(true equilibrium: gamma* {np.rad2deg(self.true_gamma_star):.2f} deg, trace {self.true_trace_star:.3f})",
+            "window  noise [cm]   C_L rms   C_D rms   L/D rms   bins   gamma* [deg]   trace",
+        ]
         for i, w in enumerate(self.windows):
             for j, s in enumerate(self.noises):
                 rows.append(
                     f"{w:6d}  {100 * s:10.1f}   {self.cl[i, j]:7.4f}   {self.cd[i, j]:7.4f}   "
-                    f"{self.ratio[i, j]:7.4f}   {self.bins[i, j]:4.1f}"
+                    f"{self.ratio[i, j]:7.4f}   {self.bins[i, j]:4.1f}   {np.rad2deg(self.gamma_star[i, j]):12.2f}"
+                    f"   {self.trace_star[i, j]:6.3f}"
                 )
         return "\n".join(rows)
 
@@ -1257,17 +1271,25 @@ def recovery_study(
     windows = np.asarray(windows, dtype=int)
     noises = np.asarray(noises, dtype=float)
     shape = (windows.size, noises.size)
-    out = {k: np.zeros(shape) for k in ("cl", "cd", "ratio", "bins")}
+    out = {k: np.zeros(shape) for k in ("cl", "cd", "ratio", "bins", "gamma", "trace")}
     for j, s in enumerate(noises):
         draws = [add_position_noise(glides, s, rng) if s > 0 else tuple(glides) for _ in range(repeats if s > 0 else 1)]
         for i, w in enumerate(windows):
             errs = []
             for d in draws:
                 r = recovery_table(curves, d, int(w), 0.0)
-                errs.append(r.rms_relative_error() + (float((r.binned.count >= 2).sum()),))
-            m = np.mean(errs, axis=0)
-            out["cl"][i, j], out["cd"][i, j], out["ratio"][i, j], out["bins"][i, j] = m
-    return RecoveryStudy(windows, noises, out["cl"], out["cd"], out["ratio"], out["bins"], int(repeats))
+                try:
+                    g, _, tr, _ = _pitch0_equilibrium(fit_kinematic_curves(r.binned).curves)
+                except ValueError:
+                    g = tr = np.nan
+                errs.append(r.rms_relative_error() + (float((r.binned.count >= 2).sum()), g, tr))
+            errs = np.array(errs)
+            m = np.r_[np.mean(errs[:, :4], axis=0), np.median(errs[:, 4:], axis=0)]
+            for key, val in zip(("cl", "cd", "ratio", "bins", "gamma", "trace"), m):
+                out[key][i, j] = val
+    g0, _, t0, _ = _pitch0_equilibrium(curves)
+    return RecoveryStudy(windows, noises, out["cl"], out["cd"], out["ratio"], out["bins"], out["gamma"],
+                         out["trace"], int(repeats), float(g0), float(t0))
 
 
 # ---------------------------------------------------------------------------
@@ -1288,6 +1310,8 @@ class BootstrapResult:
     gamma_star, v_star : ndarray (n_resamples,)
         Glide angle (rad) and rescaled speed of the pitch-0 equilibrium of
         each resample (the stable one if several; NaN if none).
+    trace_star : ndarray (n_resamples,)
+        Trace of its Jacobian (6.22): negative for a stable equilibrium.
     n_equilibria : ndarray of int
         Number of pitch-0 equilibria of each resample.
     level : float
@@ -1300,9 +1324,16 @@ class BootstrapResult:
     cd: np.ndarray
     gamma_star: np.ndarray
     v_star: np.ndarray
+    trace_star: np.ndarray
     n_equilibria: np.ndarray
     level: float
     seed: int
+
+    @property
+    def stable_fraction(self) -> float:
+        """Fraction of the resamples (with an equilibrium) whose pitch-0 equilibrium is stable."""
+        t = self.trace_star[np.isfinite(self.trace_star)]
+        return float(np.mean(t <= 0)) if t.size else float("nan")
 
     @property
     def n_resamples(self) -> int:
@@ -1334,17 +1365,17 @@ class BootstrapResult:
         return (
             f"BootstrapResult({self.n_resamples} resamples (seed {self.seed}), equilibrium found in {found}; "
             f"{100 * self.level:.0f}% intervals: gamma* {g[0]:.2f} to {g[1]:.2f} deg, "
-            f"v* {v[0]:.4f} to {v[1]:.4f})"
+            f"v* {v[0]:.4f} to {v[1]:.4f}; stable in {100 * self.stable_fraction:.0f}%)"
         )
 
 
 def _pitch0_equilibrium(curves: AeroCurves):
     eqs = equilibria(curves, 0.0, samples=801)
     if not eqs:
-        return np.nan, np.nan, 0
+        return np.nan, np.nan, np.nan, 0
     stable = [e for e in eqs if e.is_stable]
     e = (stable or eqs)[0]
-    return e.gamma, e.v, len(eqs)
+    return e.gamma, e.v, e.trace, len(eqs)
 
 
 def bootstrap_curves(
@@ -1395,7 +1426,8 @@ def bootstrap_curves(
     g_all, l_all, d_all = samples.gamma[order], samples.cl[order], samples.cd[order]
     cl_b = np.full((n_resamples, alpha.size), np.nan)
     cd_b = np.full((n_resamples, alpha.size), np.nan)
-    gs, vs, ne = np.full(n_resamples, np.nan), np.full(n_resamples, np.nan), np.zeros(n_resamples, int)
+    gs, vs, tr = (np.full(n_resamples, np.nan) for _ in range(3))
+    ne = np.zeros(n_resamples, int)
     for b in range(n_resamples):
         pick = rng.integers(0, ids.size, ids.size)
         idx = np.concatenate([np.arange(starts[p], stops[p]) for p in pick])
@@ -1407,10 +1439,10 @@ def bootstrap_curves(
         c = kc.curves
         cl_b[b] = c.cl(alpha, outside="nan")
         cd_b[b] = c.cd(alpha, outside="nan")
-        gs[b], vs[b], ne[b] = _pitch0_equilibrium(c)
+        gs[b], vs[b], tr[b], ne[b] = _pitch0_equilibrium(c)
         if progress and ((b + 1) % every == 0 or b + 1 == n_resamples):
             progress(b + 1, n_resamples)
-    return BootstrapResult(alpha, cl_b, cd_b, gs, vs, ne, float(level), int(seed))
+    return BootstrapResult(alpha, cl_b, cd_b, gs, vs, tr, ne, float(level), int(seed))
 
 
 # ---------------------------------------------------------------------------
