@@ -354,3 +354,31 @@ def test_bootstrap_seeded_and_progress():
     assert ok.mean() > 0.9
     with pytest.raises(ValueError):
         K.bootstrap_curves(s, 0)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    n=st.integers(3, 200), half=st.integers(1, 60), a=st.floats(-10, 10), b=st.floats(-10, 10),
+    seed=st.integers(0, 2**16),
+)
+def test_moving_window_exact_for_any_line(n, half, a, b, seed):
+    window = 2 * half + 1
+    if n < window:
+        with pytest.raises(ValueError, match="fewer than the moving window"):
+            K.moving_window_derivative(np.arange(n, dtype=float), np.zeros(n), window)
+        return
+    t = np.cumsum(np.random.default_rng(seed).uniform(0.2, 1.0, n))
+    np.testing.assert_allclose(K.moving_window_derivative(t, a + b * t, window), b, atol=1e-8 * (1 + abs(a) + abs(b)))
+
+
+def test_recovery_study_table(trials):
+    curves = gl.load_glider("kinematic squirrel").curves
+    sm = [K.smooth_trial(tr) for tr in gl.select_trials(trials)]
+    syn = K.synthetic_trials(curves, sm)
+    study = K.recovery_study(curves, syn, windows=(41, 81), noises=(0.0, 0.02), repeats=2, seed=3)
+    assert study.cl.shape == (2, 2)
+    # noise-free: the longer window is the more biased; the equilibrium angle is recovered to < 1 deg
+    assert study.cl[1, 0] > study.cl[0, 0]
+    assert np.all(np.abs(np.rad2deg(study.gamma_star - study.true_gamma_star)) < 1.0)
+    assert study.true_trace_star < 0
+    assert "window" in study.table()
