@@ -4,7 +4,7 @@ author: "the glidelib developers"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, "**.ipynb_checkpoints", README.md, data, tests, benchmarks, tools, .ci]
+exclude_patterns: [_build, "**.ipynb_checkpoints", README.md, data, tests, tests_browser, benchmarks, tools, _ext, .ci]
 
 execute:
   execute_notebooks: force
@@ -40,6 +40,9 @@ html:
   extra_footer: "Reproduces and extends the supplement of Yeaton, Socha &amp; Ross (2017), Bioinspir. Biomim. 12: 026013."
 
 sphinx:
+  # _ext/offline_book.py: no outside address in any page (see its docstring)
+  local_extensions:
+    offline_book: _ext
   extra_extensions:
     - sphinx.ext.autodoc
     - sphinx.ext.napoleon
@@ -66,4 +69,8 @@ sphinx:
       - ["py:mod", ".*"]
       - ["py:attr", ".*"]
     suppress_warnings: ["mystnb.unknown_mime_type"]
+    # myst-nb would load require.js and the widget manager from CDNs on any page
+    # with stored widget state; offline they cannot load, so load nothing (the
+    # static book shows widgets through precomputed players instead)
+    nb_ipywidgets_js: {}
     html_show_copyright: false
