@@ -4,7 +4,7 @@ author: "the glidelib developers"
 copyright: "2026"
 logo: ""
 only_build_toc_files: true
-exclude_patterns: [_build, "**.ipynb_checkpoints", README.md, data, tests, tests_browser, benchmarks, tools, _ext, .ci]
+exclude_patterns: [_build, "**.ipynb_checkpoints", README.md, data, tests, tests_browser, benchmarks, tools, _ext, .ci, .pytest_cache, .hypothesis, .venv, venv]
 
 execute:
   execute_notebooks: force

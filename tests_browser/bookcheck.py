@@ -74,6 +74,8 @@ CHROMIUM_FLAGS = (
     "--host-resolver-rules=MAP * ~NOTFOUND , EXCLUDE localhost , EXCLUDE 127.0.0.1",
 )
 
+#: where sphinx-mathjax-offline puts MathJax in the build
+MATHJAX_LOCAL = "_static/mathjax/tex-chtml.js"
 LOCAL_HOSTS = {"127.0.0.1", "localhost", "[::1]", "::1"}
 LOCAL_SCHEMES = {"data", "blob", "about", "file", "chrome", "chrome-extension", "devtools"}
 
@@ -98,6 +100,7 @@ class PageReport:
     images: int = 0
     requests: int = 0
     links: int = 0
+    players: int = 0
     seconds: float = 0.0
 
     @property
@@ -108,7 +111,9 @@ class PageReport:
         head = (
             f"{self.page}: {'ok' if self.ok else 'FAILED'} "
             f"({self.math_nodes} math nodes, {self.typeset} typeset, {self.images} images, "
-            f"{self.links} internal links, {self.requests} requests, {self.seconds:.1f} s)"
+            f"{self.links} internal links, {self.requests} requests"
+            + (f", {self.players} players moved" if self.players else "")
+            + f", {self.seconds:.1f} s)"
         )
         lines = [head] + [f"  - {f}" for f in self.failures]
         if self.screenshot:
@@ -261,8 +266,8 @@ Promise.all(imgs.map(settle)).then(() => done(imgs.length));
 
 _INSPECT = r"""
 const rawTeX = new RegExp(arguments[0]);
-const out = {untypeset: [], rawtex: [], merror: [], images: [], transparent: [],
-             widgets: 0, links: [], mathNodes: 0, typeset: 0, nImages: 0};
+const out = {untypeset: [], rawtex: [], merror: [], images: [], transparent: [], darkmode: [],
+             widgets: 0, links: [], mathNodes: 0, typeset: 0, nImages: 0, captions: 0, figures: 0};
 const flag = (el) => { if (el && el.setAttribute) el.setAttribute('data-bookcheck-fail', '1'); };
 const snippet = (s) => s.replace(/\s+/g, ' ').trim().slice(0, 80);
 
@@ -304,6 +309,31 @@ for (const img of document.images) {
     if (pts.some(([x, y]) => ctx.getImageData(x, y, 1, 1).data[3] < 250)) { out.transparent.push(name); flag(img); }
   } catch (e) { /* cross-origin images cannot be read back; none in this book */ }
 }
+
+// dark mode: figures stay opaque and on white, never inverted or faded
+const root = document.documentElement, theme = root.dataset.theme;
+root.dataset.theme = 'dark';
+for (const img of document.querySelectorAll('.cell_output img, figure img')) {
+  const cs = getComputedStyle(img);
+  const bg = cs.backgroundColor.replace(/\s/g, '');
+  if (parseFloat(cs.opacity) < 1 || /invert/.test(cs.filter) || !(bg === 'rgb(255,255,255)' || bg === 'rgba(255,255,255,1)')) {
+    out.darkmode.push((img.getAttribute('alt') || img.src || '').slice(0, 60) + ` (background ${cs.backgroundColor}, filter ${cs.filter}, opacity ${cs.opacity})`);
+    flag(img);
+  }
+}
+root.dataset.theme = theme;
+
+// every "Figure N:" caption has a figure (an image, a player) above it
+const captionRe = /^\s*(Figure|Fig\.)\s+\d+[a-z]?\s*[:.]/;
+const captions = Array.from(document.querySelectorAll('article p, figcaption p, figcaption'))
+  .filter((p) => captionRe.test(p.textContent) && !p.closest('.cell_input'));
+const figureCells = new Set();
+for (const el of document.querySelectorAll('.cell_output img, .cell_output svg, div.animation, figure img, figure svg')) {
+  figureCells.add(el.closest('.cell_output, figure') || el);
+}
+out.captions = new Set(captions.map((p) => p.closest('figcaption') || p)).size;
+out.figures = figureCells.size;
+if (out.captions > out.figures) captions.forEach((p) => flag(p));
 
 const views = document.querySelectorAll('script[type="application/vnd.jupyter.widget-view+json"]');
 const rendered = document.querySelectorAll('.jupyter-widgets, .widget-area .widget-subarea > *');
@@ -362,7 +392,7 @@ def _network(driver, page_url):
             url = urls.get(params.get("requestId"), "?")
             if _is_local(url) and not params.get("canceled") and not url.endswith("/favicon.ico"):
                 failed.append(f"{url} ({params.get('errorText')})")
-    return len(urls), outside, failed
+    return len(urls), outside, failed, list(urls.values())
 
 
 def _console_errors(driver):
@@ -459,11 +489,20 @@ def check_page(driver, base_url, html_dir, page, screenshot_dir=None, mathjax_ti
             report.failures.append(
                 f"figures with a transparent background (unreadable in dark mode): {facts['transparent'][:3]}"
             )
+        if facts["darkmode"]:
+            report.failures.append(f"figures unreadable in dark mode: {facts['darkmode'][:3]}")
+        if facts["captions"] > facts["figures"]:
+            report.failures.append(
+                f"{facts['captions']} 'Figure N:' captions but only {facts['figures']} figures on the page "
+                "(figures missing from the build? a kernel with MPLBACKEND=Agg draws none)"
+            )
         if facts["widgets"]:
             report.failures.append(
                 f"{facts['widgets']} widget outputs would show an empty box (no widget manager offline)"
             )
-        report.requests, outside, failed = _network(driver, url)
+        report.requests, outside, failed, loaded = _network(driver, url)
+        if static.math_nodes and not any(u.split("?")[0].endswith(MATHJAX_LOCAL) for u in loaded):
+            report.failures.append(f"equations on the page but MathJax not loaded from the build ({MATHJAX_LOCAL})")
         if outside:
             report.failures.append(f"requests to outside addresses: {outside[:5]}")
         if failed:
@@ -529,7 +568,7 @@ def check_player(driver, base_url, page, screenshot_dir=None) -> PageReport:
             )
         elif after["width"] == 0:
             report.failures.append(f"player {state['id']}: the new frame did not load")
-        report.images += 1
+        report.players += 1
     if report.failures:
         driver.execute_script(
             "document.querySelectorAll('div.animation').forEach(e => e.setAttribute('data-bookcheck-fail', 1));"
