@@ -357,6 +357,12 @@ return bad.length;
 # one page
 
 
+def _few(items, n=3) -> str:
+    """Up to ``n`` items, quoted as they are (no escaped backslashes)."""
+    shown = " | ".join(f'"{x}"' for x in items[:n])
+    return shown + (f" (+{len(items) - n} more)" if len(items) > n else "")
+
+
 def _drain_logs(driver):
     for kind in ("browser", "performance"):
         try:
@@ -471,8 +477,8 @@ def check_page(driver, base_url, html_dir, page, screenshot_dir=None, mathjax_ti
         report.images = facts["nImages"]
         if facts["untypeset"]:
             report.failures.append(
-                f"{len(facts['untypeset'])} of {facts['mathNodes']} equations not typeset, first: "
-                + repr(facts["untypeset"][0])
+                f"{len(facts['untypeset'])} of {facts['mathNodes']} equations not typeset: "
+                + _few(facts["untypeset"])
             )
         if facts["typeset"] < static.math_nodes:
             report.failures.append(
@@ -480,17 +486,17 @@ def check_page(driver, base_url, html_dir, page, screenshot_dir=None, mathjax_ti
                 "math nodes Sphinx wrote"
             )
         if facts["merror"]:
-            report.failures.append(f"MathJax errors: {facts['merror'][:3]}")
+            report.failures.append(f"MathJax errors: {_few(facts['merror'], 3)}")
         if facts["rawtex"]:
-            report.failures.append(f"raw TeX in the visible text: {facts['rawtex'][:3]}")
+            report.failures.append(f"raw TeX in the visible text: {_few(facts['rawtex'], 3)}")
         if facts["images"]:
-            report.failures.append(f"{len(facts['images'])} images not loaded: {facts['images'][:3]}")
+            report.failures.append(f"{len(facts['images'])} images not loaded: {_few(facts['images'], 3)}")
         if facts["transparent"]:
             report.failures.append(
-                f"figures with a transparent background (unreadable in dark mode): {facts['transparent'][:3]}"
+                f"figures with a transparent background (black text vanishes in dark mode): {_few(facts['transparent'], 3)}"
             )
         if facts["darkmode"]:
-            report.failures.append(f"figures unreadable in dark mode: {facts['darkmode'][:3]}")
+            report.failures.append(f"figures not on white in dark mode (theme CSS): {_few(facts['darkmode'], 3)}")
         if facts["captions"] > facts["figures"]:
             report.failures.append(
                 f"{facts['captions']} 'Figure N:' captions but only {facts['figures']} figures on the page "
@@ -504,15 +510,15 @@ def check_page(driver, base_url, html_dir, page, screenshot_dir=None, mathjax_ti
         if static.math_nodes and not any(u.split("?")[0].endswith(MATHJAX_LOCAL) for u in loaded):
             report.failures.append(f"equations on the page but MathJax not loaded from the build ({MATHJAX_LOCAL})")
         if outside:
-            report.failures.append(f"requests to outside addresses: {outside[:5]}")
+            report.failures.append(f"requests to outside addresses: {_few(outside, 5)}")
         if failed:
-            report.failures.append(f"local files failed to load: {failed[:5]}")
+            report.failures.append(f"local files failed to load: {_few(failed, 5)}")
         errors = _console_errors(driver)
         if errors:
-            report.failures.append(f"console errors: {errors[:3]}")
+            report.failures.append(f"console errors: {_few(errors, 3)}")
         broken, report.links = _check_links(facts["links"], url, base_url, html_dir)
         if broken:
-            report.failures.append(f"{len(broken)} broken internal links: {broken[:5]}")
+            report.failures.append(f"{len(broken)} broken internal links: {_few(broken, 5)}")
     if report.failures:
         try:
             report.screenshot = _screenshot(driver, screenshot_dir, page)
