@@ -14,6 +14,11 @@ the rest of what a reader's browser would otherwise fetch or trip over:
   ``<iframe src>`` to an outside address in a cell output, and any outside
   script or stylesheet registered for a page, is a build warning (an error
   under ``-W``), naming the page.
+* A widget output (ipywidgets) needs a running kernel and, in HTML, a widget
+  manager from a CDN (``nb_ipywidgets_js: {}`` in ``_config.yml`` loads
+  none); left alone it is an empty box. Each is replaced by a short note that
+  sends the reader to the notebook download, and the page's stored widget
+  state (unused) is dropped.
 * sphinx-thebe registers its inline configuration script (``const
   THEBE_JS_URL = ...``) twice, so every page logs "Identifier 'THEBE_JS_URL'
   has already been declared"; duplicate scripts are dropped per page.
@@ -43,6 +48,15 @@ OUTSIDE_RESOURCE = re.compile(
 )
 
 
+WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+WIDGET_STATE = "application/vnd.jupyter.widget-state+json"
+WIDGET_NOTE = (
+    '<p class="widget-offline-note">An interactive widget is shown here when the notebook runs '
+    "in Jupyter (download it with the button at the top of the page); a static page has no "
+    "kernel to drive it.</p>"
+)
+
+
 def _is_outside(url: str | None) -> bool:
     return bool(url) and url.startswith(("http://", "https://", "//"))
 
@@ -53,6 +67,12 @@ def strip_outside_assets(app, doctree, docname):
         if "html" not in node.get("format", "").split():
             continue
         text = node.astext()
+        if WIDGET_VIEW in text:
+            text = re.sub(
+                r'<script type="%s">.*?</script>' % re.escape(WIDGET_VIEW), WIDGET_NOTE, text, flags=re.S
+            )
+            node.children = [nodes.Text(text)]
+            node.rawsource = text
         fixed = JSHTML_FONTAWESOME.sub("", text)
         for match in OUTSIDE_RESOURCE.finditer(fixed):
             logger.warning(
@@ -79,6 +99,8 @@ def dedupe_and_check_assets(app, pagename, templatename, context, doctree):
             attributes = getattr(asset, "attributes", {})
             key_ = (name, tuple(sorted(attributes.items())))
             if key_ in seen:  # the same script or stylesheet, whatever its priority
+                continue
+            if attributes.get("type") == WIDGET_STATE:  # no widget manager reads it offline
                 continue
             seen.add(key_)
             kept.append(asset)

@@ -127,6 +127,7 @@ def test_tex_error_outside_request_console_error_and_bad_links_fail(tmp_path):
 <p><strong>Figure 2:</strong> a caption whose figure was never drawn.</p>
 <p><a href="nowhere.html">a missing page</a> <a href="#no-such-anchor">a missing anchor</a>
 <a href="https://example.org/">an outside link (not checked, not loaded)</a></p>
+<div class="cell"><div class="cell_output"><script type="application/vnd.jupyter.widget-view+json">{"model_id": "x"}</script></div></div>
 <script>throw new Error("boom in the page")</script>"""
     head = MATHJAX.format(src="_static/mathjax/tex-chtml.js").replace(CSS, "") + (
         '\n<link rel="stylesheet" href="https://cdn.example.invalid/fonts.css">'
@@ -143,6 +144,7 @@ def test_tex_error_outside_request_console_error_and_bad_links_fail(tmp_path):
     assert "see-through" in _failure(report, "transparent background")
     assert "see-through" in _failure(report, "not on white in dark mode")
     assert "2 'Figure N:' captions but only 1 figures" in _failure(report, "captions")
+    _failure(report, "1 widget outputs would show an empty box")
     assert report.screenshot is not None and report.screenshot.is_file()
 
 
