@@ -12,6 +12,7 @@ failing elements outlined in red); the assertion message names what failed.
 from __future__ import annotations
 
 import json
+import os
 import re
 import urllib.parse
 from pathlib import Path
@@ -20,7 +21,9 @@ import pytest
 import yaml
 
 import bookcheck
-from conftest import BOOK_HTML, ROOT
+
+ROOT = Path(__file__).resolve().parent.parent
+BOOK_HTML = Path(os.environ.get("BOOK_HTML", ROOT / "_build" / "html"))  # as in conftest.py
 
 PAGES = bookcheck.book_pages(BOOK_HTML) if (BOOK_HTML / "index.html").is_file() else []
 PLAYER_PAGE = "book/polar_diagrams.html"

@@ -12,8 +12,6 @@ import importlib
 import re
 from pathlib import Path
 
-import pytest
-
 import bookcheck
 
 BOOK_CSS = Path(__file__).resolve().parent.parent / "_static" / "offline-book.css"
@@ -63,18 +61,9 @@ def _site(tmp_path: Path, pages: dict[str, str]) -> Path:
     return site
 
 
-def _check(site: Path, page: str, shots: Path) -> bookcheck.PageReport:
+def _check(driver, site: Path, page: str, shots: Path) -> bookcheck.PageReport:
     with bookcheck.serve(site) as base:
-        return bookcheck.check_page(driver_holder["driver"], base, site, page, shots, mathjax_timeout=3)
-
-
-driver_holder: dict = {}
-
-
-@pytest.fixture(autouse=True)
-def _driver(driver):
-    driver_holder["driver"] = driver
-    yield
+        return bookcheck.check_page(driver, base, site, page, shots, mathjax_timeout=3)
 
 
 def _failure(report, text: str) -> str:
@@ -83,7 +72,7 @@ def _failure(report, text: str) -> str:
     return hits[0]
 
 
-def test_sound_page_passes(tmp_path):
+def test_sound_page_passes(driver, tmp_path):
     body = EQUATIONS + """
 <div class="cell"><div class="cell_output"><img alt="a figure" src="_static/figure.png"></div></div>
 <p><strong>Figure 1:</strong> a line.</p>
@@ -92,13 +81,13 @@ def test_sound_page_passes(tmp_path):
         "good.html": PAGE.format(title="Good", head=MATHJAX.format(src="_static/mathjax/tex-chtml.js"), body=body),
         "other.html": PAGE.format(title="Other", head="", body='<p id="there">here</p>'),
     })
-    report = _check(site, "good.html", tmp_path / "shots")
+    report = _check(driver, site, "good.html", tmp_path / "shots")
     assert report.ok, report.summary()
     assert (report.math_nodes, report.typeset, report.images) == (2, 2, 1)
     assert report.screenshot is None
 
 
-def test_broken_mathjax_and_missing_image_fail_with_a_screenshot(tmp_path):
+def test_broken_mathjax_and_missing_image_fail_with_a_screenshot(driver, tmp_path):
     """The brief's case: MathJax set up wrongly (its script path is wrong, as
     when the offline copy is not shipped), and an image that is not there."""
     body = EQUATIONS + """
@@ -107,7 +96,7 @@ def test_broken_mathjax_and_missing_image_fail_with_a_screenshot(tmp_path):
         "broken.html": PAGE.format(title="Broken", head=MATHJAX.format(src="_static/mathjax-missing/tex-chtml.js"), body=body),
     })
     shots = tmp_path / "shots"
-    report = _check(site, "broken.html", shots)
+    report = _check(driver, site, "broken.html", shots)
     assert not report.ok
     _failure(report, "MathJax never started")
     assert "2 of 2 equations not typeset" in _failure(report, "not typeset")
@@ -119,7 +108,7 @@ def test_broken_mathjax_and_missing_image_fail_with_a_screenshot(tmp_path):
     assert report.screenshot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_tex_error_outside_request_console_error_and_bad_links_fail(tmp_path):
+def test_tex_error_outside_request_console_error_and_bad_links_fail(driver, tmp_path):
     body = r"""<p>A TeX error: <span class="math notranslate nohighlight">\(\frac{1}\)</span></p>
 <p>Raw dollars the parser missed: $v_x$ and $$v_z$$.</p>
 <div class="cell"><div class="cell_output"><img alt="see-through" src="_static/see-through.png"></div></div>
@@ -133,7 +122,7 @@ def test_tex_error_outside_request_console_error_and_bad_links_fail(tmp_path):
         '\n<link rel="stylesheet" href="https://cdn.example.invalid/fonts.css">'
     )
     site = _site(tmp_path, {"bad.html": PAGE.format(title="Bad", head=head, body=body)})
-    report = _check(site, "bad.html", tmp_path / "shots")
+    report = _check(driver, site, "bad.html", tmp_path / "shots")
     _failure(report, "MathJax errors")
     assert "$v_x$" in _failure(report, "raw TeX in the visible text")
     assert "https://cdn.example.invalid/fonts.css" in _failure(report, "requests to outside addresses")
@@ -166,14 +155,18 @@ def _player_page(frozen: bool) -> str:
     return PAGE.format(title="Player", head=CSS, body=html)
 
 
-def test_pitch_player_checker(tmp_path):
-    site = _site(tmp_path, {"live.html": _player_page(False), "frozen.html": _player_page(True)})
+def test_pitch_player_checker(driver, tmp_path):
+    site = _site(tmp_path, {
+        "live.html": _player_page(False),
+        "frozen.html": _player_page(True),
+        "plain.html": PAGE.format(title="No player", head=CSS, body="<p>text</p>"),
+    })
     shots = tmp_path / "shots"
     with bookcheck.serve(site) as base:
-        live = bookcheck.check_player(driver_holder["driver"], base, "live.html", shots)
-        frozen = bookcheck.check_player(driver_holder["driver"], base, "frozen.html", shots)
-        none = bookcheck.check_player(driver_holder["driver"], base, "frozen.html".replace("frozen", "live"), shots)
+        live = bookcheck.check_player(driver, base, "live.html", shots)
+        frozen = bookcheck.check_player(driver, base, "frozen.html", shots)
+        plain = bookcheck.check_player(driver, base, "plain.html", shots)
     assert live.ok and live.players == 1, live.summary()
-    assert none.ok
     _failure(frozen, "the shown frame did not change")
+    _failure(plain, "no player")
     assert frozen.screenshot == shots / "frozen-player.png" and frozen.screenshot.is_file()
