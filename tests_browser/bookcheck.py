@@ -261,7 +261,8 @@ const settle = (img) => img.complete ? Promise.resolve() : new Promise((ok) => {
   img.addEventListener('error', ok, {once: true});
   setTimeout(ok, 5000);
 });
-Promise.all(imgs.map(settle)).then(() => done(imgs.length));
+const fonts = document.fonts ? Promise.race([document.fonts.ready, new Promise((ok) => setTimeout(ok, 5000))]) : Promise.resolve();
+Promise.all(imgs.map(settle).concat([fonts])).then(() => done(imgs.length));
 """
 
 _INSPECT = r"""
