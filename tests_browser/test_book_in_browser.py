@@ -46,7 +46,7 @@ def toc_files() -> list[str]:
 
 
 @pytest.mark.parametrize("page", PAGES or ["(book not built)"])
-def test_page(page, driver, book_html, book_url, screenshots):
+def test_page(page, book_html, book_url, driver, screenshots):
     """The page loads, typesets every equation, loads every image, requests
     nothing outside this machine, logs no console error, and its internal
     links resolve."""
@@ -61,7 +61,7 @@ def test_every_toc_document_is_a_page(book_html):
     assert not missing, f"documents of _toc.yml missing from the build: {missing}"
 
 
-def test_math_is_typeset_from_the_build(driver, book_html, book_url, screenshots):
+def test_math_is_typeset_from_the_build(book_html):
     """At least one page has equations, and MathJax came from _static/mathjax."""
     with_math = [p for p in PAGES if bookcheck.html_facts(str(book_html / p)).math_nodes]
     assert with_math, "no page of the book has an equation: is dollarmath on?"
@@ -71,7 +71,7 @@ def test_math_is_typeset_from_the_build(driver, book_html, book_url, screenshots
     assert not re.search(r"<script[^>]+src=\"https?://[^\"]*mathjax", page_html, re.I)
 
 
-def test_book_opened_from_disk(driver, book_html, screenshots):
+def test_book_opened_from_disk(book_html, driver, screenshots):
     """A reader who opens _build/html/index.html as a file (no server, no
     network) sees the equations typeset too."""
     page = next(
@@ -112,7 +112,7 @@ def test_bibliography_page_lists_every_reference(book_html):
     assert len(entries) == len(keys), f"{len(entries)} entries shown for {len(keys)} in references.bib"
 
 
-def test_pitch_player_slider_changes_the_frame(driver, book_html, book_url, screenshots):
+def test_pitch_player_slider_changes_the_frame(book_html, book_url, driver, screenshots):
     """On the polar-diagram chapter, moving the pitch player's slider shows
     another frame."""
     if not (book_html / PLAYER_PAGE).is_file():
