@@ -282,7 +282,7 @@ for (const el of document.querySelectorAll('mjx-merror, [data-mjx-error]')) {
   out.merror.push(snippet(el.getAttribute('data-mjx-error') || el.textContent)); flag(el);
 }
 
-const skip = 'pre, code, script, style, textarea, noscript, template, mjx-container, .highlight, .linenos';
+const skip = 'pre, code, kbd, samp, tt, script, style, textarea, noscript, template, mjx-container, .highlight, .linenos, .sig, .sig-param, .default_value';
 const walker = document.createTreeWalker(document.body, NodeFilter.SHOW_TEXT);
 for (let node = walker.nextNode(); node; node = walker.nextNode()) {
   const parent = node.parentElement;

@@ -74,9 +74,8 @@ def test_math_is_typeset_from_the_build(book_html):
 def test_book_opened_from_disk(book_html, driver, screenshots):
     """A reader who opens _build/html/index.html as a file (no server, no
     network) sees the equations typeset too."""
-    page = next(
-        (p for p in PAGES if bookcheck.html_facts(str(book_html / p)).math_nodes), "index.html"
-    )
+    chapters = [f"{f}.html" for f in toc_files() if (book_html / f"{f}.html").is_file()]
+    page = next((p for p in chapters if bookcheck.html_facts(str(book_html / p)).math_nodes), "index.html")
     base = book_html.resolve().as_uri() + "/"
     report = bookcheck.check_page(driver, base, book_html, page, screenshots / "file-url")
     assert report.ok, report.summary()
