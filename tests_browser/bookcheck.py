@@ -94,6 +94,8 @@ class PageReport:
     page: str
     url: str
     failures: list[str] = field(default_factory=list)
+    #: reading-comfort remarks that do not fail the page (figures without a caption)
+    notes: list[str] = field(default_factory=list)
     screenshot: Path | None = None
     math_nodes: int = 0
     typeset: int = 0
@@ -115,7 +117,7 @@ class PageReport:
             + (f", {self.players} players moved" if self.players else "")
             + f", {self.seconds:.1f} s)"
         )
-        lines = [head] + [f"  - {f}" for f in self.failures]
+        lines = [head] + [f"  - {f}" for f in self.failures] + [f"  note: {n}" for n in self.notes]
         if self.screenshot:
             lines.append(f"  screenshot: {self.screenshot}")
         return "\n".join(lines)
@@ -268,7 +270,8 @@ Promise.all(imgs.map(settle).concat([fonts])).then(() => done(imgs.length));
 _INSPECT = r"""
 const rawTeX = new RegExp(arguments[0]);
 const out = {untypeset: [], rawtex: [], merror: [], images: [], transparent: [], darkmode: [],
-             widgets: 0, links: [], mathNodes: 0, typeset: 0, nImages: 0, captions: 0, figures: 0};
+             widgets: 0, links: [], mathNodes: 0, typeset: 0, nImages: 0, captions: 0, figures: 0,
+             uncaptioned: []};
 const flag = (el) => { if (el && el.setAttribute) el.setAttribute('data-bookcheck-fail', '1'); };
 const snippet = (s) => s.replace(/\s+/g, ' ').trim().slice(0, 80);
 
@@ -325,16 +328,29 @@ for (const img of document.querySelectorAll('.cell_output img, figure img')) {
 root.dataset.theme = theme;
 
 // every "Figure N:" caption has a figure (an image, a player) above it
-const captionRe = /^\s*(Figure|Fig\.)\s+\d+[a-z]?\s*[:.]/;
+const captionRe = /^\s*(Figure|Fig\.)\s+[A-Z]{0,2}\d+[^\s:.()]*(\s*\([^)]*\))?\s*[:.]/;
 const captions = Array.from(document.querySelectorAll('article p, figcaption p, figcaption'))
   .filter((p) => captionRe.test(p.textContent) && !p.closest('.cell_input'));
 const figureCells = new Set();
-for (const el of document.querySelectorAll('.cell_output img, .cell_output svg, div.animation, figure img, figure svg')) {
+for (const el of document.querySelectorAll('.cell_output img, div.animation, figure img')) {
   figureCells.add(el.closest('.cell_output, figure') || el);
 }
 out.captions = new Set(captions.map((p) => p.closest('figcaption') || p)).size;
 out.figures = figureCells.size;
 if (out.captions > out.figures) captions.forEach((p) => flag(p));
+// a figure cell should be followed by its caption (a note, not a failure)
+for (const output of figureCells) {
+  if (output.matches && output.matches('figure')) continue;
+  const cell = output.closest('.cell') || output;
+  let el = cell.nextElementSibling, captioned = false;
+  for (let i = 0; el && i < 3 && !el.matches('.cell, section'); i++, el = el.nextElementSibling) {
+    if (captionRe.test(el.textContent)) { captioned = true; break; }
+  }
+  if (!captioned) {
+    const code = cell.querySelector('.cell_input');
+    out.uncaptioned.push(snippet(code ? code.textContent : output.textContent || '(figure)'));
+  }
+}
 
 const views = document.querySelectorAll('script[type="application/vnd.jupyter.widget-view+json"]');
 const rendered = document.querySelectorAll('.jupyter-widgets, .widget-area .widget-subarea > *');
@@ -502,6 +518,11 @@ def check_page(driver, base_url, html_dir, page, screenshot_dir=None, mathjax_ti
             report.failures.append(
                 f"{facts['captions']} 'Figure N:' captions but only {facts['figures']} figures on the page "
                 "(figures missing from the build? a kernel with MPLBACKEND=Agg draws none)"
+            )
+        if facts["uncaptioned"]:
+            report.notes.append(
+                f"{len(facts['uncaptioned'])} figures with no 'Figure N:' caption right after them, "
+                f"made by: {_few(facts['uncaptioned'], 3)}"
             )
         if facts["widgets"]:
             report.failures.append(

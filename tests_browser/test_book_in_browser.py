@@ -15,6 +15,7 @@ import json
 import os
 import re
 import urllib.parse
+import warnings
 from pathlib import Path
 
 import pytest
@@ -51,6 +52,8 @@ def test_page(page, book_html, book_url, driver, screenshots):
     nothing outside this machine, logs no console error, and its internal
     links resolve."""
     report = bookcheck.check_page(driver, book_url, book_html, page, screenshots)
+    for note in report.notes:
+        warnings.warn(f"{page}: {note}", UserWarning, stacklevel=1)
     assert report.ok, report.summary()
     if page.startswith("book/") and report.math_nodes:
         assert report.typeset >= report.math_nodes

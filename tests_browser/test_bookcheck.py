@@ -85,6 +85,20 @@ def test_sound_page_passes(driver, tmp_path):
     assert report.ok, report.summary()
     assert (report.math_nodes, report.typeset, report.images) == (2, 2, 1)
     assert report.screenshot is None
+    assert not report.notes
+
+
+def test_uncaptioned_figure_is_a_note_not_a_failure(driver, tmp_path):
+    body = """<div class="cell"><div class="cell_input"><pre>plot_the_line()</pre></div>
+<div class="cell_output"><img alt="a figure" src="_static/figure.png"></div></div>
+<p>Some text that is not a caption.</p>
+<div class="cell"><div class="cell_output"><img alt="another" src="_static/figure.png"></div></div>
+<p>Figure H2 (a, b): a caption in the style of a chapter.</p>"""
+    site = _site(tmp_path, {"page.html": PAGE.format(title="Uncaptioned", head=CSS, body=body)})
+    report = _check(driver, site, "page.html", tmp_path / "shots")
+    assert report.ok, report.summary()
+    assert len(report.notes) == 1 and '1 figures with no' in report.notes[0]
+    assert "plot_the_line()" in report.notes[0]
 
 
 def test_broken_mathjax_and_missing_image_fail_with_a_screenshot(driver, tmp_path):
