@@ -139,20 +139,24 @@ def book_pages(html_dir) -> list[str]:
 
 
 class _HTMLFacts(html.parser.HTMLParser):
-    """Ids, math nodes and outside resources of one HTML file, read statically."""
+    """Ids, math nodes and jshtml players of one HTML file, read statically."""
 
     def __init__(self):
         super().__init__(convert_charrefs=True)
         self.ids: set[str] = set()
         self.math_nodes = 0
+        self.players = 0
 
     def handle_starttag(self, tag, attrs):
         a = dict(attrs)
         for key in ("id", "name"):
             if a.get(key):
                 self.ids.add(a[key])
-        if tag in ("span", "div") and "math" in (a.get("class") or "").split():
+        classes = (a.get("class") or "").split()
+        if tag in ("span", "div") and "math" in classes:
             self.math_nodes += 1
+        if tag == "div" and "animation" in classes:
+            self.players += 1
 
 
 @functools.lru_cache(maxsize=None)
@@ -606,12 +610,24 @@ def check_player(driver, base_url, page, screenshot_dir=None) -> PageReport:
     return report
 
 
+def pages_with_players(html_dir, pages=None) -> list[str]:
+    """The pages that hold a jshtml player (``div.animation``)."""
+    pages = book_pages(html_dir) if pages is None else pages
+    return [p for p in pages if html_facts(str(Path(html_dir) / p)).players]
+
+
 def check_book(html_dir, screenshot_dir=None, pages=None) -> list[PageReport]:
-    """Check every page of the built book in ``html_dir``; one report per page."""
+    """Check every page of the built book in ``html_dir``, then move every
+    player's slider; one report per page and one per page with players."""
     html_dir = Path(html_dir)
     pages = book_pages(html_dir) if pages is None else pages
     with serve(html_dir) as base, chromium() as driver:
-        return [check_page(driver, base, html_dir, p, screenshot_dir) for p in pages]
+        reports = [check_page(driver, base, html_dir, p, screenshot_dir) for p in pages]
+        for page in pages_with_players(html_dir, pages):
+            player = check_player(driver, base, page, screenshot_dir)
+            player.page += " (players)"
+            reports.append(player)
+        return reports
 
 
 def main(argv=None) -> int:

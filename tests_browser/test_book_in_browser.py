@@ -114,6 +114,15 @@ def test_bibliography_page_lists_every_reference(book_html):
     assert len(entries) == len(keys), f"{len(entries)} entries shown for {len(keys)} in references.bib"
 
 
+@pytest.mark.parametrize("page", bookcheck.pages_with_players(BOOK_HTML, PAGES) or ["(no player)"])
+def test_every_player_moves(page, book_html, book_url, driver, screenshots):
+    """Every jshtml player in the book shows another frame when its slider moves."""
+    if page == "(no player)":
+        pytest.skip("no page of the built book holds a jshtml player yet")
+    report = bookcheck.check_player(driver, book_url, page, screenshots)
+    assert report.ok, report.summary()
+
+
 def test_pitch_player_slider_changes_the_frame(book_html, book_url, driver, screenshots):
     """On the polar-diagram chapter, moving the pitch player's slider shows
     another frame."""
