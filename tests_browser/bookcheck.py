@@ -37,7 +37,6 @@ import html.parser
 import http.server
 import json
 import os
-import re
 import shutil
 import sys
 import tempfile
@@ -399,7 +398,7 @@ def _is_local(url: str) -> bool:
     return (parts.hostname or "") in LOCAL_HOSTS
 
 
-def _network(driver, page_url):
+def _network(driver):
     """Requests, outside requests and failed local loads from the performance log."""
     urls, outside, failed = {}, [], []
     for entry in driver.get_log("performance"):
@@ -476,6 +475,68 @@ def _screenshot(driver, screenshot_dir, page):
     return out
 
 
+def _inspect(driver, report, base_url, html_dir, page, url, mathjax_timeout):
+    """Wait for MathJax, images and fonts on the loaded page; record what is broken."""
+    state = driver.execute_async_script(_WAIT_MATHJAX, mathjax_timeout)
+    if state not in ("typeset", "no math"):
+        report.failures.append(f"equations: {state}")
+    driver.execute_async_script(_WAIT_IMAGES)
+    facts = driver.execute_script(_INSPECT, RAW_TEX)
+    static = html_facts(str(Path(html_dir) / page))
+    report.math_nodes = max(static.math_nodes, facts["mathNodes"])
+    report.typeset = facts["typeset"]
+    report.images = facts["nImages"]
+    if facts["untypeset"]:
+        report.failures.append(
+            f"{len(facts['untypeset'])} of {facts['mathNodes']} equations not typeset: "
+            + _few(facts["untypeset"])
+        )
+    if facts["typeset"] < static.math_nodes:
+        report.failures.append(
+            f"only {facts['typeset']} typeset equations (mjx-container) for the {static.math_nodes} "
+            "math nodes Sphinx wrote"
+        )
+    if facts["merror"]:
+        report.failures.append(f"MathJax errors: {_few(facts['merror'], 3)}")
+    if facts["rawtex"]:
+        report.failures.append(f"raw TeX in the visible text: {_few(facts['rawtex'], 3)}")
+    if facts["images"]:
+        report.failures.append(f"{len(facts['images'])} images not loaded: {_few(facts['images'], 3)}")
+    if facts["transparent"]:
+        report.failures.append(
+            f"figures with a transparent background (black text vanishes in dark mode): {_few(facts['transparent'], 3)}"
+        )
+    if facts["darkmode"]:
+        report.failures.append(f"figures not on white in dark mode (theme CSS): {_few(facts['darkmode'], 3)}")
+    if facts["captions"] > facts["figures"]:
+        report.failures.append(
+            f"{facts['captions']} 'Figure N:' captions but only {facts['figures']} figures on the page "
+            "(figures missing from the build? a kernel with MPLBACKEND=Agg draws none)"
+        )
+    if facts["uncaptioned"]:
+        report.notes.append(
+            f"{len(facts['uncaptioned'])} figures with no 'Figure N:' caption right after them, "
+            f"made by: {_few(facts['uncaptioned'], 3)}"
+        )
+    if facts["widgets"]:
+        report.failures.append(
+            f"{facts['widgets']} widget outputs would show an empty box (no widget manager offline)"
+        )
+    report.requests, outside, failed, loaded = _network(driver)
+    if static.math_nodes and not any(u.split("?")[0].endswith(MATHJAX_LOCAL) for u in loaded):
+        report.failures.append(f"equations on the page but MathJax not loaded from the build ({MATHJAX_LOCAL})")
+    if outside:
+        report.failures.append(f"requests to outside addresses: {_few(outside, 5)}")
+    if failed:
+        report.failures.append(f"local files failed to load: {_few(failed, 5)}")
+    errors = _console_errors(driver)
+    if errors:
+        report.failures.append(f"console errors: {_few(errors, 3)}")
+    broken, report.links = _check_links(facts["links"], url, base_url, html_dir)
+    if broken:
+        report.failures.append(f"{len(broken)} broken internal links: {_few(broken, 5)}")
+
+
 def check_page(driver, base_url, html_dir, page, screenshot_dir=None, mathjax_timeout=15.0) -> PageReport:
     """Open ``page`` (relative to ``html_dir``, served at ``base_url``) and check it."""
     t0 = time.perf_counter()
@@ -487,64 +548,10 @@ def check_page(driver, base_url, html_dir, page, screenshot_dir=None, mathjax_ti
     except Exception as exc:  # timeout, crash
         report.failures.append(f"page did not load: {type(exc).__name__}: {exc}")
     else:
-        state = driver.execute_async_script(_WAIT_MATHJAX, mathjax_timeout)
-        if state not in ("typeset", "no math"):
-            report.failures.append(f"equations: {state}")
-        driver.execute_async_script(_WAIT_IMAGES)
-        facts = driver.execute_script(_INSPECT, RAW_TEX)
-        static = html_facts(str(Path(html_dir) / page))
-        report.math_nodes = max(static.math_nodes, facts["mathNodes"])
-        report.typeset = facts["typeset"]
-        report.images = facts["nImages"]
-        if facts["untypeset"]:
-            report.failures.append(
-                f"{len(facts['untypeset'])} of {facts['mathNodes']} equations not typeset: "
-                + _few(facts["untypeset"])
-            )
-        if facts["typeset"] < static.math_nodes:
-            report.failures.append(
-                f"only {facts['typeset']} typeset equations (mjx-container) for the {static.math_nodes} "
-                "math nodes Sphinx wrote"
-            )
-        if facts["merror"]:
-            report.failures.append(f"MathJax errors: {_few(facts['merror'], 3)}")
-        if facts["rawtex"]:
-            report.failures.append(f"raw TeX in the visible text: {_few(facts['rawtex'], 3)}")
-        if facts["images"]:
-            report.failures.append(f"{len(facts['images'])} images not loaded: {_few(facts['images'], 3)}")
-        if facts["transparent"]:
-            report.failures.append(
-                f"figures with a transparent background (black text vanishes in dark mode): {_few(facts['transparent'], 3)}"
-            )
-        if facts["darkmode"]:
-            report.failures.append(f"figures not on white in dark mode (theme CSS): {_few(facts['darkmode'], 3)}")
-        if facts["captions"] > facts["figures"]:
-            report.failures.append(
-                f"{facts['captions']} 'Figure N:' captions but only {facts['figures']} figures on the page "
-                "(figures missing from the build? a kernel with MPLBACKEND=Agg draws none)"
-            )
-        if facts["uncaptioned"]:
-            report.notes.append(
-                f"{len(facts['uncaptioned'])} figures with no 'Figure N:' caption right after them, "
-                f"made by: {_few(facts['uncaptioned'], 3)}"
-            )
-        if facts["widgets"]:
-            report.failures.append(
-                f"{facts['widgets']} widget outputs would show an empty box (no widget manager offline)"
-            )
-        report.requests, outside, failed, loaded = _network(driver, url)
-        if static.math_nodes and not any(u.split("?")[0].endswith(MATHJAX_LOCAL) for u in loaded):
-            report.failures.append(f"equations on the page but MathJax not loaded from the build ({MATHJAX_LOCAL})")
-        if outside:
-            report.failures.append(f"requests to outside addresses: {_few(outside, 5)}")
-        if failed:
-            report.failures.append(f"local files failed to load: {_few(failed, 5)}")
-        errors = _console_errors(driver)
-        if errors:
-            report.failures.append(f"console errors: {_few(errors, 3)}")
-        broken, report.links = _check_links(facts["links"], url, base_url, html_dir)
-        if broken:
-            report.failures.append(f"{len(broken)} broken internal links: {_few(broken, 5)}")
+        try:
+            _inspect(driver, report, base_url, html_dir, page, url, mathjax_timeout)
+        except Exception as exc:  # the page hung or broke the checker's own scripts
+            report.failures.append(f"the check could not finish: {type(exc).__name__}: {exc}"[:400])
     if report.failures:
         try:
             report.screenshot = _screenshot(driver, screenshot_dir, page)
