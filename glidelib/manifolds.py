@@ -57,6 +57,8 @@ __all__ = [
     "distance_to_curve",
     "ExpansionReach",
     "expansion_reach",
+    "ManifoldFit",
+    "fit_manifold_coefficients",
     "NodeEstimate",
     "node_estimate",
     "TrajectoryBundle",
@@ -488,8 +490,22 @@ def _integrate_orbit(curves, pitch, start, direction, max_time, max_length, stop
         arrived.terminal = True
         events.append(arrived)
     sol = solve_ivp(rhs, (0.0, direction * max_time), [start[0], start[1], 0.0], method="DOP853",
-                    rtol=rtol, atol=atol, events=events, dense_output=False, max_step=np.inf)
+                    rtol=rtol, atol=atol, events=events, dense_output=True)
     return sol
+
+
+def _resample_by_arclength(sol, points):
+    """Points of a dense solve_ivp solution evenly spaced in arc length (state 2), last point exact."""
+    t_end = sol.t[-1]
+    t_fine = np.linspace(0.0, t_end, 40 * points)
+    s_fine = np.abs(sol.sol(t_fine)[2])
+    s_fine = np.maximum.accumulate(s_fine)
+    targets = np.linspace(0.0, s_fine[-1], points)
+    t_at = np.interp(targets, s_fine, t_fine)
+    y = sol.sol(t_at)[:2]
+    y[:, -1] = sol.y[:2, -1]
+    y[:, 0] = sol.y[:2, 0]
+    return y
 
 
 def _stable_nodes(eqs):
@@ -505,6 +521,7 @@ def terminal_velocity_manifold(
     max_time: float = 200.0,
     max_length: float = 1.0,
     beyond: bool = True,
+    points: int = 2000,
 ) -> TerminalVelocityManifold:
     """The terminal velocity manifold at ``pitch``, computed by integration (supplement §6.4, main text §3).
 
@@ -521,6 +538,9 @@ def terminal_velocity_manifold(
       the node's third-order local slow manifold at distance ``offset`` (they
       are stopped after arc length ``max_length``, or where the angle of
       attack leaves the curves' valid range).
+
+    The integrated orbits are resampled to ``points`` points evenly spaced in
+    arc length (from the solver's dense output).
 
     Parameters
     ----------
@@ -557,13 +577,14 @@ def terminal_velocity_manifold(
             sol = _integrate_orbit(curves, pitch, start, +1, max_time, np.inf, stop_at=(node.vx, node.vz),
                                    stop_tol=arrival_tolerance)
             if sol.status == 1 and sol.t_events[3].size:
-                vx = np.concatenate([[saddle.vx], sol.y[0]])
-                vz = np.concatenate([[saddle.vz], sol.y[1]])
+                y = _resample_by_arclength(sol, points)
+                vx = np.concatenate([[saddle.vx], y[0]])
+                vz = np.concatenate([[saddle.vz], y[1]])
                 end = float(np.hypot(vx[-1] - node.vx, vz[-1] - node.vz))
                 bx, bz = np.empty(0), np.empty(0)
                 if beyond:
-                    bx, bz = _slow_branch_beyond(curves, pitch, node, (vx[-50], vz[-50]), offset, max_time,
-                                                 max_length)
+                    bx, bz = _slow_branch_beyond(curves, pitch, node, (vx[-2], vz[-2]), offset, max_time,
+                                                 max_length, points)
                 return TerminalVelocityManifold(vx, vz, "heteroclinic", float(pitch), saddle, node, end,
                                                 vx.size - 1, bx, bz)
     if saddles:
@@ -577,7 +598,7 @@ def terminal_velocity_manifold(
     for sign in (1.0, -1.0):
         start = ex.curve(sign * offset)
         sol = _integrate_orbit(curves, pitch, start, -1, max_time, max_length)
-        branches.append(sol.y[:2])
+        branches.append(_resample_by_arclength(sol, points))
     first, second = branches
     vx = np.concatenate([first[0][::-1], [node.vx], second[0]])
     vz = np.concatenate([first[1][::-1], [node.vz], second[1]])
@@ -585,14 +606,15 @@ def terminal_velocity_manifold(
                                     first.shape[1])
 
 
-def _slow_branch_beyond(curves, pitch, node, arriving_point, offset, max_time, max_length):
+def _slow_branch_beyond(curves, pitch, node, arriving_point, offset, max_time, max_length, points):
     """The orbit reaching ``node`` along its slow direction from the side opposite ``arriving_point``."""
     ex = manifold_expansion(curves, node, 3)
     x_arr, _ = ex.eigen_coordinates(*arriving_point)
     sign = -np.sign(x_arr)
     start = ex.curve(sign * offset)
     sol = _integrate_orbit(curves, pitch, start, -1, max_time, max_length)
-    return sol.y[0], sol.y[1]
+    y = _resample_by_arclength(sol, points)
+    return y[0], y[1]
 
 
 # ---------------------------------------------------------------------------
@@ -688,6 +710,73 @@ def expansion_reach(expansion: ManifoldExpansion, manifold: TerminalVelocityMani
 
 
 @dataclass(frozen=True)
+class ManifoldFit:
+    """Coefficients read off a computed manifold near its saddle (an independent check of (6.67)-(6.70)).
+
+    Attributes
+    ----------
+    a, b : float
+        Least-squares fit of y = a x^2 + b x^3 + ... to the manifold's points in eigen-coordinates.
+    c1, reduced_cubic : float
+        Fit of x' = lambda_u x + c1 x^2 + cubic x^3 + ..., with x' from the true vector field at those points.
+    u_max : float
+        The fit used the points with 0 < |x| <= u_max.
+    points : int
+        How many.
+    """
+
+    a: float
+    b: float
+    c1: float
+    reduced_cubic: float
+    u_max: float
+    points: int
+
+    def __repr__(self) -> str:
+        return (f"ManifoldFit(a {self.a:.5g}, b {self.b:.5g}, c1 {self.c1:.5g}, cubic {self.reduced_cubic:.5g}; "
+                f"{self.points} points with |x| <= {self.u_max:.3g})")
+
+
+def fit_manifold_coefficients(curves: AeroCurves, expansion: ManifoldExpansion, vx, vz, u_max: float,
+                              degree: int = 6) -> ManifoldFit:
+    """Fit h(x) and the flow along a numerically computed manifold near the expansion's equilibrium.
+
+    Parameters
+    ----------
+    curves : AeroCurves
+    expansion : ManifoldExpansion
+        Gives the equilibrium and the eigenbasis (x, y).
+    vx, vz : array_like
+        Points of the computed manifold (e.g. :attr:`TerminalVelocityManifold.vx`).
+    u_max : float
+        Only points with ``0 < |x| <= u_max`` are used (stay inside the
+        region where the curves are smooth, see :func:`glidelib.expansion.smooth_radius`).
+    degree : int
+        Degree of the fitted polynomials (>= 3). The constant and linear terms are fixed
+        (h(0) = h'(0) = 0; the linear rate of x' is lambda_u).
+    """
+    from .model import polar_rhs
+
+    if degree < 3:
+        raise ValueError("degree must be at least 3")
+    eq = expansion.equilibrium
+    x, y = expansion.eigen_coordinates(vx, vz)
+    keep = (np.abs(x) > 0) & (np.abs(x) <= u_max)
+    if keep.sum() < 2 * degree:
+        raise ValueError(f"only {int(keep.sum())} manifold points with |x| <= {u_max}; lower degree or raise u_max")
+    x, y = x[keep], y[keep]
+    gamma, v = -np.arctan2(np.asarray(vz)[keep], np.asarray(vx)[keep]), np.hypot(np.asarray(vx)[keep], np.asarray(vz)[keep])
+    dg, dv = polar_rhs(curves, eq.pitch, gamma, v)
+    xdot = (expansion.nbar * dg - dv) / (expansion.mbar - expansion.nbar)
+    scale = u_max
+    design = np.stack([(x / scale) ** k for k in range(2, degree + 1)], axis=1)
+    ch, *_ = np.linalg.lstsq(design, y, rcond=None)
+    cf, *_ = np.linalg.lstsq(design, xdot - expansion.lambda_u * x, rcond=None)
+    return ManifoldFit(float(ch[0] / scale**2), float(ch[1] / scale**3), float(cf[0] / scale**2),
+                       float(cf[1] / scale**3), float(u_max), int(keep.sum()))
+
+
+@dataclass(frozen=True)
 class NodeEstimate:
     """How well the reduced flow at the saddle predicts the stable node (6.69)-(6.70).
 
@@ -741,9 +830,9 @@ class TrajectoryBundle:
     vx, vz : ndarray (n_trajectories, n_times)
     in_range : ndarray of bool (n_trajectories,)
         Whether the angle of attack stayed in the curves' valid range
-        along the whole trajectory (outside it the curves were extrapolated
-        only to keep the integration going; such trajectories should be
-        discarded).
+        along the whole trajectory (outside it the coefficients were held
+        at their values at the edge of the range only to keep the
+        integration going; such trajectories should be discarded).
     """
 
     t: np.ndarray
@@ -779,10 +868,16 @@ def integrate_trajectories(curves: AeroCurves, pitch: float, vx0, vz0, t_max: fl
     if np.any(np.hypot(vx0, vz0) == 0):
         raise ValueError("a glider at rest has no glide angle; start every trajectory with a nonzero velocity")
     n = vx0.size
+    lo, hi = curves.alpha_range
 
     def rhs(t, y):
-        ax, az = cartesian_rhs(curves, pitch, y[:n], y[n:], outside="extrapolate")
-        return np.concatenate([ax, az])
+        vx, vz = y[:n], y[n:]
+        v = np.hypot(vx, vz)
+        # outside the valid range the coefficients are held at their edge values (such
+        # trajectories are flagged and should be discarded); this keeps the shared step finite
+        alpha = np.clip(-np.arctan2(vz, vx) + pitch, lo, hi)
+        cl, cd = curves.cl(alpha), curves.cd(alpha)
+        return np.concatenate([v * (-cl * vz - cd * vx), v * (cl * vx - cd * vz) - 1.0])
 
     t = np.linspace(0.0, t_max, n_times)
     sol = solve_ivp(rhs, (0.0, t_max), np.concatenate([vx0, vz0]), method="DOP853", t_eval=t,

@@ -1,0 +1,165 @@
+"""Tests of glidelib.manifolds: local expansions (6.44)-(6.70) against computed manifolds."""
+
+import numpy as np
+import pytest
+from scipy.optimize import minimize_scalar
+
+import glidelib as gl
+from glidelib import manifolds as mf
+from glidelib.equilibria import equilibrium_state
+
+ALPHA0 = np.deg2rad(35.0)
+#: cubic polynomial curves (a fit of the snake's shape) with a saddle-node fold near pitch 5.95 deg
+CURVES = gl.AeroCurves.from_polynomials(
+    [1.42, 0.52, -5.04, 1.03], [0.79, 2.01, 2.40, -4.50], alpha0=ALPHA0,
+    alpha_range=(np.deg2rad(10.0), np.deg2rad(60.0)),
+)
+
+
+def _fold():
+    """The fold: the largest pitch reached by the equilibrium family, and its angle of attack."""
+    res = minimize_scalar(lambda a: -equilibrium_state(CURVES, a)[0], bounds=(0.5, 0.75), method="bounded",
+                          options={"xatol": 1e-13})
+    return float(-res.fun), float(res.x)
+
+
+FOLD_PITCH, FOLD_ALPHA = _fold()
+
+
+def _pair(pitch):
+    eqs = gl.equilibria(CURVES, pitch)
+    saddle = next(e for e in eqs if e.kind == "saddle")
+    node = next(e for e in eqs if e.kind == "stable node")
+    return saddle, node
+
+
+def test_fold_fixture():
+    assert np.rad2deg(FOLD_PITCH) == pytest.approx(5.95, abs=0.01)
+    saddle, node = _pair(FOLD_PITCH - np.deg2rad(0.5))
+    assert saddle.alpha > node.alpha
+
+
+def test_eigen_directions_match_numpy():
+    saddle, node = _pair(FOLD_PITCH - np.deg2rad(1.0))
+    for eq in (saddle, node):
+        ex = mf.manifold_expansion(CURVES, eq)
+        w, vecs = np.linalg.eig(eq.jacobian)
+        order = np.argsort(w.real)[::-1]
+        assert ex.lambda_u == pytest.approx(w.real[order[0]], rel=1e-12)
+        assert ex.lambda_s == pytest.approx(w.real[order[1]], rel=1e-12)
+        for slope, k in ((ex.mbar, order[0]), (ex.nbar, order[1])):
+            assert slope == pytest.approx(vecs[1, k] / vecs[0, k], rel=1e-10)
+        # Cartesian slope (6.50)/(6.59) against the Cartesian Jacobian's eigenvector
+        wc, vc = np.linalg.eig(eq.cartesian_jacobian())
+        kc = np.argmax(wc.real)
+        assert ex.m == pytest.approx(vc[1, kc] / vc[0, kc], rel=1e-9)
+
+
+def test_closed_forms_of_the_supplement_for_eigen_quantities():
+    """(6.52)/(6.53) and (6.56)/(6.60) with the square root S = sqrt((C_D - C_L')^2 - 8 C_L (C_L - C_D'))."""
+    saddle, _ = _pair(FOLD_PITCH - np.deg2rad(1.0))
+    ex = mf.manifold_expansion(CURVES, saddle)
+    cl, dcl = CURVES.cl(saddle.alpha), CURVES.cl(saddle.alpha, 1)
+    cd, dcd = CURVES.cd(saddle.alpha), CURVES.cd(saddle.alpha, 1)
+    v = saddle.v
+    root = np.sqrt((cd - dcl) ** 2 - 8 * cl * (cl - dcd))
+    assert ex.lambda_u == pytest.approx(0.5 * v * (-dcl - 3 * cd + root), rel=1e-12)
+    assert ex.lambda_s == pytest.approx(0.5 * v * (-dcl - 3 * cd - root), rel=1e-12)
+    assert ex.mbar == pytest.approx(v / (4 * cl) * (cd - dcl - root), rel=1e-12)
+    assert ex.nbar == pytest.approx(v / (4 * cl) * (cd - dcl + root), rel=1e-12)
+
+
+@pytest.mark.parametrize("dpitch_deg", [0.3, 1.0])
+def test_heteroclinic_orbit_ends_at_node_and_fits_expansion(dpitch_deg):
+    pitch = FOLD_PITCH - np.deg2rad(dpitch_deg)
+    saddle, node = _pair(pitch)
+    man = mf.terminal_velocity_manifold(CURVES, pitch, beyond=False)
+    assert man.kind == "heteroclinic"
+    assert man.saddle.alpha == pytest.approx(saddle.alpha)
+    assert man.end_distance < 1e-8
+    assert np.hypot(man.vx[-1] - node.vx, man.vz[-1] - node.vz) < 1e-8
+    ex = mf.manifold_expansion(CURVES, saddle)
+    u_node, _ = ex.eigen_coordinates(node.vx, node.vz)
+    fit = mf.fit_manifold_coefficients(CURVES, ex, man.vx, man.vz, u_max=0.3 * abs(u_node), degree=7)
+    assert fit.a == pytest.approx(ex.a, rel=1e-5)
+    assert fit.b == pytest.approx(ex.b, rel=1e-3)
+    assert fit.c1 == pytest.approx(ex.c1, rel=1e-5)
+    assert fit.reduced_cubic == pytest.approx(ex.reduced_cubic, rel=1e-3)
+
+
+def test_printed_coefficients_give_wrong_manifold():
+    """With the supplement's b^1 and B_3 the second-order coefficient a no longer fits the manifold."""
+    pitch = FOLD_PITCH - np.deg2rad(1.0)
+    saddle, node = _pair(pitch)
+    man = mf.terminal_velocity_manifold(CURVES, pitch, beyond=False)
+    ex = mf.manifold_expansion(CURVES, saddle)
+    printed = mf.supplement_manifold_coefficients(CURVES, saddle)
+    u_node, _ = ex.eigen_coordinates(node.vx, node.vz)
+    fit = mf.fit_manifold_coefficients(CURVES, ex, man.vx, man.vz, u_max=0.3 * abs(u_node), degree=7)
+    assert abs(printed.a - fit.a) > 100 * abs(ex.a - fit.a)
+
+
+def test_node_estimate_converges_towards_the_fold():
+    errors = []
+    for dp in (2.0, 0.5, 0.125, 0.03125):
+        saddle, node = _pair(FOLD_PITCH - np.deg2rad(dp))
+        est = mf.node_estimate(mf.manifold_expansion(CURVES, saddle), node)
+        assert np.sign(est.u_estimate2) == np.sign(est.u_node)
+        errors.append(abs(est.relative_error2))
+        assert abs(est.relative_error3) < abs(est.relative_error2)
+    errors = np.array(errors)
+    assert np.all(np.diff(errors) < 0)
+    # the node is O(sqrt(eps)) away and the error relative to it is O(sqrt(eps)): quartering eps halves it
+    ratios = errors[:-1] / errors[1:]
+    assert np.all((ratios > 1.6) & (ratios < 2.5))
+
+
+def test_expansion_reach_grows_with_order():
+    pitch = FOLD_PITCH - np.deg2rad(2.0)
+    saddle, _ = _pair(pitch)
+    man = mf.terminal_velocity_manifold(CURVES, pitch, beyond=False)
+    reach = mf.expansion_reach(mf.manifold_expansion(CURVES, saddle), man, 1e-4)
+    lengths = [r.length for r in reach]
+    assert lengths[0] < lengths[1] < lengths[2] <= man.length + 1e-12
+
+
+def test_slow_orbit_without_saddle_is_tangent_to_slow_direction():
+    pitch = np.deg2rad(-10.0)  # the saddle has left the valid range: only a node remains
+    eqs = gl.equilibria(CURVES, pitch)
+    assert [e.kind for e in eqs if e.kind == "saddle"] == []
+    man = mf.terminal_velocity_manifold(CURVES, pitch, max_length=0.2)
+    assert man.kind == "slow orbit"
+    node = man.node
+    ex = mf.manifold_expansion(CURVES, node)
+    # points of both branches near the node lie on the node's local slow manifold
+    d = np.hypot(man.vx - node.vx, man.vz - node.vz)
+    near = (d > 1e-4) & (d < 3e-3)
+    cx, cy = ex.curve(np.linspace(-0.01, 0.01, 20001))
+    assert np.max(mf.distance_to_curve(man.vx[near], man.vz[near], cx, cy)) < 1e-8
+    assert np.hypot(man.vx[man.node_index] - node.vx, man.vz[man.node_index] - node.vz) == 0
+
+
+def test_focus_has_no_manifold_expansion():
+    curves = gl.AeroCurves.constant(1.0, 0.1)  # constant coefficients: a stable focus
+    eq = gl.equilibria(curves, 0.2)[0]
+    assert eq.kind == "stable focus"
+    with pytest.raises(gl.GlidelibError, match="complex"):
+        mf.manifold_expansion(curves, eq)
+    with pytest.raises(gl.NoEquilibriumError):
+        mf.terminal_velocity_manifold(curves, 0.2)
+
+
+def test_distance_to_curve_exact_on_segments():
+    cx, cy = np.array([0.0, 1.0, 2.0]), np.array([0.0, 0.0, 1.0])
+    d = mf.distance_to_curve(np.array([0.5, 3.0]), np.array([0.3, 1.0]), cx, cy)
+    np.testing.assert_allclose(d, [0.3, 1.0])
+
+
+def test_approach_times_reach_manifold_before_equilibrium():
+    pitch = FOLD_PITCH - np.deg2rad(1.0)
+    man = mf.terminal_velocity_manifold(CURVES, pitch, max_length=0.3)
+    vx0, vz0 = np.meshgrid(np.linspace(0.5, 1.0, 4), np.linspace(-0.6, -0.2, 4))
+    bundle = mf.integrate_trajectories(CURVES, pitch, vx0, vz0, t_max=15.0, n_times=1501)
+    times = mf.approach_times(bundle, man, 1e-2)
+    assert times.t_manifold.size > 0
+    assert np.all(times.t_manifold <= times.t_equilibrium)
