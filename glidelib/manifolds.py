@@ -904,6 +904,11 @@ class ApproachTimes:
         (NaN if never within the integration time), for the trajectories kept.
     vx0, vz0 : ndarray
         Their starting points.
+    landing_distance : ndarray
+        Distance from the node at the moment the trajectory first comes
+        within ``distance`` of the manifold: large values mean the
+        trajectory joins the manifold far from the equilibrium and then
+        slides along it.
     """
 
     distance: float
@@ -911,6 +916,7 @@ class ApproachTimes:
     t_equilibrium: np.ndarray
     vx0: np.ndarray
     vz0: np.ndarray
+    landing_distance: np.ndarray
 
     @property
     def ratio(self) -> np.ndarray:
@@ -925,6 +931,7 @@ class ApproachTimes:
             "median time to equilibrium": round(float(np.median(self.t_equilibrium)), 2),
             "median ratio": round(float(np.median(r)), 2),
             "90th percentile ratio": round(float(np.percentile(r, 90)), 2),
+            "median landing distance from the node": round(float(np.median(self.landing_distance)), 3),
         }
 
     def __repr__(self) -> str:
@@ -948,10 +955,13 @@ def approach_times(bundle: TrajectoryBundle, manifold: TerminalVelocityManifold,
     cx, cy = manifold.full_curve()
     d_man = distance_to_curve(bundle.vx, bundle.vz, cx, cy)
     d_eq = np.hypot(bundle.vx - manifold.node.vx, bundle.vz - manifold.node.vz)
-    t_m = _first_time(bundle.t, d_man <= distance)
+    near = d_man <= distance
+    t_m = _first_time(bundle.t, near)
     t_e = _first_time(bundle.t, d_eq <= distance)
+    landing = d_eq[np.arange(len(near)), np.argmax(near, axis=1)]
     keep = bundle.in_range & np.isfinite(t_e) & np.isfinite(t_m)
-    return ApproachTimes(float(distance), t_m[keep], t_e[keep], bundle.vx[keep, 0], bundle.vz[keep, 0])
+    return ApproachTimes(float(distance), t_m[keep], t_e[keep], bundle.vx[keep, 0], bundle.vz[keep, 0],
+                         landing[keep])
 
 
 def acceleration_along(curves: AeroCurves, pitch: float, vx, vz):
