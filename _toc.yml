@@ -7,6 +7,10 @@ parts:
       - file: book/linear_stability
       - file: book/scaling
       - file: book/constant_coefficients
+      - file: book/manifolds
+  - caption: Appendix
+    chapters:
+      - file: book/errata
   - caption: Reference
     chapters:
       - file: book/api

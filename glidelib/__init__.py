@@ -18,6 +18,14 @@ from .errors import (
     UnknownGliderError,
 )
 from .gliders import Glider, gliders, load_glider
+from .expansion import PolarExpansion, compare_with_supplement, fit_polar_field, polar_expansion
+from .manifolds import (
+    ManifoldExpansion,
+    TerminalVelocityManifold,
+    manifold_expansion,
+    saddle_node_fold,
+    terminal_velocity_manifold,
+)
 from .model import (
     acceleration_magnitude,
     angle_of_attack,
@@ -37,6 +45,9 @@ __all__ = [
     "Equilibrium",
     "GlideScales",
     "Glider",
+    "ManifoldExpansion",
+    "PolarExpansion",
+    "TerminalVelocityManifold",
     "GlidelibError",
     "NoEquilibriumError",
     "OutOfRangeError",
@@ -46,15 +57,21 @@ __all__ = [
     "cartesian_jacobian",
     "cartesian_rhs",
     "classify",
+    "compare_with_supplement",
     "epsilon",
     "epsilon_from_wing_loading",
     "equilibria",
     "equilibrium_at",
+    "fit_polar_field",
     "glide_angle",
     "gliders",
     "load_glider",
+    "manifold_expansion",
+    "polar_expansion",
     "polar_jacobian",
     "polar_rhs",
+    "saddle_node_fold",
     "tau_delta",
+    "terminal_velocity_manifold",
     "trace_determinant",
 ]

@@ -59,6 +59,7 @@ __all__ = [
     "expansion_reach",
     "ManifoldFit",
     "fit_manifold_coefficients",
+    "saddle_node_fold",
     "NodeEstimate",
     "node_estimate",
     "TrajectoryBundle",
@@ -420,6 +421,8 @@ class TerminalVelocityManifold:
     pitch : float
     saddle : Equilibrium or None
     node : Equilibrium
+        The stable equilibrium the manifold ends at (a node, or at some pitches
+        just below a fold a focus, reached by a heteroclinic orbit).
     end_distance : float
         Distance in the velocity plane between the last integrated point and
         the node (heteroclinic case), or between the starting points and the
@@ -512,6 +515,10 @@ def _stable_nodes(eqs):
     return [e for e in eqs if e.kind == "stable node"]
 
 
+def _stable(eqs):
+    return [e for e in eqs if e.kind in ("stable node", "stable focus")]
+
+
 def terminal_velocity_manifold(
     curves: AeroCurves,
     pitch: float,
@@ -525,8 +532,8 @@ def terminal_velocity_manifold(
 ) -> TerminalVelocityManifold:
     """The terminal velocity manifold at ``pitch``, computed by integration (supplement §6.4, main text §3).
 
-    * If a saddle and a stable node coexist: the branch of the saddle's
-      unstable manifold that ends at the node, a heteroclinic orbit.  It is
+    * If a saddle and a stable node (or focus) coexist: the branch of the
+      saddle's unstable manifold that ends at it, a heteroclinic orbit.  It is
       started at distance ``offset`` from the saddle on the third-order local
       manifold (:func:`manifold_expansion`) and integrated with DOP853
       (rtol 1e-12) until it is within ``arrival_tolerance`` of the node.
@@ -555,17 +562,17 @@ def terminal_velocity_manifold(
     Raises
     ------
     NoEquilibriumError
-        If there is no stable node at this pitch (for example only a focus).
+        If there is no stable equilibrium at this pitch, or only a focus and no saddle.
     GlidelibError
         If no branch of the saddle's unstable manifold reaches a node.
     """
     eqs = equilibria(curves, pitch)
-    nodes = _stable_nodes(eqs)
+    nodes = _stable(eqs)
     if not nodes:
         kinds = ", ".join(e.kind for e in eqs) or "none"
         raise NoEquilibriumError(
-            f"no stable node at pitch {np.rad2deg(pitch):.3f} deg (equilibria: {kinds}); a terminal velocity "
-            "manifold ends at a stable node."
+            f"no stable equilibrium at pitch {np.rad2deg(pitch):.3f} deg (equilibria: {kinds}); a terminal "
+            "velocity manifold ends at one."
         )
     saddles = [e for e in eqs if e.kind == "saddle"]
     for saddle in saddles:
@@ -582,7 +589,7 @@ def terminal_velocity_manifold(
                 vz = np.concatenate([[saddle.vz], y[1]])
                 end = float(np.hypot(vx[-1] - node.vx, vz[-1] - node.vz))
                 bx, bz = np.empty(0), np.empty(0)
-                if beyond:
+                if beyond and node.kind == "stable node":
                     bx, bz = _slow_branch_beyond(curves, pitch, node, (vx[-2], vz[-2]), offset, max_time,
                                                  max_length, points)
                 return TerminalVelocityManifold(vx, vz, "heteroclinic", float(pitch), saddle, node, end,
@@ -591,6 +598,12 @@ def terminal_velocity_manifold(
         raise GlidelibError(
             f"at pitch {np.rad2deg(pitch):.3f} deg neither branch of the saddle's unstable manifold reaches a "
             f"stable node within time {max_time}."
+        )
+    nodes = _stable_nodes(eqs)
+    if not nodes:
+        raise NoEquilibriumError(
+            f"at pitch {np.rad2deg(pitch):.3f} deg the only stable equilibrium is a focus: trajectories spiral "
+            "into it and no orbit arrives along a single slow direction."
         )
     node = nodes[0]
     branches = []
@@ -774,6 +787,35 @@ def fit_manifold_coefficients(curves: AeroCurves, expansion: ManifoldExpansion, 
     cf, *_ = np.linalg.lstsq(design, xdot - expansion.lambda_u * x, rcond=None)
     return ManifoldFit(float(ch[0] / scale**2), float(ch[1] / scale**3), float(cf[0] / scale**2),
                        float(cf[1] / scale**3), float(u_max), int(keep.sum()))
+
+
+def saddle_node_fold(curves: AeroCurves, alpha_low: float, alpha_high: float):
+    """The saddle-node fold of the equilibrium family inside ``[alpha_low, alpha_high]`` (radians).
+
+    Every angle of attack is an equilibrium for one pitch, theta(alpha) = alpha - gamma*(alpha)
+    (supplement §6); where theta(alpha) has a local extremum, a node and a saddle are born
+    together.  The extremum is located with a bounded scalar minimisation.
+
+    Returns
+    -------
+    (pitch, alpha) : (float, float)
+        Pitch and angle of attack of the fold.
+    """
+    from scipy.optimize import minimize_scalar
+
+    from .equilibria import equilibrium_state
+
+    lo, hi = float(alpha_low), float(alpha_high)
+    if not lo < hi:
+        raise ValueError("alpha_low must be smaller than alpha_high")
+    ends = equilibrium_state(curves, np.array([lo, hi]))[0]
+    mid = float(equilibrium_state(curves, 0.5 * (lo + hi))[0])
+    sign = 1.0 if mid >= max(ends) else (-1.0 if mid <= min(ends) else None)
+    if sign is None:
+        raise GlidelibError("pitch(alpha) has no interior extremum in this bracket: no fold inside it")
+    res = minimize_scalar(lambda a: -sign * equilibrium_state(curves, a)[0], bounds=(lo, hi), method="bounded",
+                          options={"xatol": 1e-12})
+    return float(-sign * res.fun), float(res.x)
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ Sub-modules by subject (``stability``, ``polar``, ``kinematics``,
 markers of :mod:`glidelib.plotting.style`.
 """
 
+from . import manifolds
 from .style import KIND_COLORS, KIND_MARKERS, book_style, equilibrium_legend_handles, new_axes, plot_equilibria
 
 __all__ = ["KIND_COLORS", "KIND_MARKERS", "book_style", "equilibrium_legend_handles", "new_axes", "plot_equilibria"]
