@@ -372,25 +372,37 @@ def manifold_expansion(curves: AeroCurves, equilibrium: Equilibrium, order: int 
     )
 
 
-def supplement_manifold_coefficients(curves: AeroCurves, equilibrium: Equilibrium) -> ManifoldExpansion:
-    """The same expansion, but computed from the coefficients AS PRINTED IN THE SUPPLEMENT.
+def supplement_manifold_coefficients(curves: AeroCurves, equilibrium: Equilibrium, printed=None) -> ManifoldExpansion:
+    """The same expansion, but with second- and third-order terms AS PRINTED IN THE SUPPLEMENT.
 
     Uses the list under (6.63) (a^i, b^i, c^i) and the A_i, B_i of §6.4 in
-    place of the derived second- and third-order terms; everything else
-    (eigenvalues, the invariance-equation formulas) is as in
-    :func:`manifold_expansion`.  For comparison only: it shows what the
-    printed errata do to a, b and c1.
+    place of the derived terms; everything else (eigenvalues, the
+    invariance-equation formulas) is as in :func:`manifold_expansion`.  For
+    comparison only: it shows what the printed errata do to a, b and c1.
+
+    Parameters
+    ----------
+    printed : iterable of str, optional
+        Names of the printed coefficients to use (e.g. ``("B_3",)``); the
+        others keep their derived values.  Default: all of them (only
+        ``b^1`` and ``B_3`` differ from the derivation).
     """
-    ex = polar_expansion(curves, equilibrium, MAX_ORDER)
-    lam_u, lam_s, mbar, nbar = _eigen_setup(equilibrium, ex.linear)
     from .expansion import _curve_values, expansion_symbols
 
+    ex = polar_expansion(curves, equilibrium, MAX_ORDER)
+    lam_u, lam_s, mbar, nbar = _eigen_setup(equilibrium, ex.linear)
     s = expansion_symbols()
     cl, cd = _curve_values(curves, equilibrium.alpha)
     subs = {s["v"]: float(equilibrium.v), **dict(zip(s["CL"], cl)), **dict(zip(s["CD"], cd))}
+    rows = [r for r in supplement_printed_coefficients() if r[0].startswith(("list under", "§6.4"))]
+    names = {r[1] for r in rows}
+    chosen = names if printed is None else set(printed)
+    unknown = chosen - names
+    if unknown:
+        raise ValueError(f"unknown printed coefficient(s) {sorted(unknown)}; choose from {sorted(names)}")
     c = ex.coefficients.copy()
-    for where, _, key, expr in supplement_printed_coefficients():
-        if where.startswith("list under") or where.startswith("§6.4"):
+    for _, name, key, expr in rows:
+        if name in chosen:
             c[key] = float(expr.subs(subs))
     nums = _manifold_numbers(c, mbar, nbar, lam_u, lam_s)
     return ManifoldExpansion(
@@ -1006,9 +1018,52 @@ def approach_times(bundle: TrajectoryBundle, manifold: TerminalVelocityManifold,
                          landing[keep])
 
 
+def authors_manifold_curves():
+    """The 2017 authors' 2nd- and 3rd-order manifold approximations for the airfoil snake at pitch 5 deg.
+
+    Read from the reference data (``airfoil snake manifold/manifold_2nd_order.csv`` and
+    ``manifold_3rd_order.csv``, columns vx, vz) with :func:`glidelib.data.fetch`.
+
+    Returns
+    -------
+    dict
+        ``{2: (vx, vz), 3: (vx, vz)}``.
+    """
+    from .data import fetch
+
+    out = {}
+    for order, word in ((2, "2nd"), (3, "3rd")):
+        table = np.loadtxt(fetch(f"airfoil snake manifold/manifold_{word}_order.csv"), delimiter=",", ndmin=2)
+        out[order] = (table[:, 0], table[:, 1])
+    return out
+
+
+def authors_manifold_saddle():
+    """The row of the 2017 authors' saddle table on which their manifold curves are centred.
+
+    Their curves (:func:`authors_manifold_curves`) pass through a point that
+    is a saddle of their table
+    ``airfoil snake manifold/airfoil_snake_manifold_saddle_data.csv`` (pitch
+    grid of 0.0125 deg); this returns the pitch (rad), glide angle (rad) and
+    speed of the row nearest to the middle point of the 2nd-order curve, and
+    that point's distance from it.
+    """
+    from .data import load_csv_columns
+
+    table = load_csv_columns("airfoil snake manifold/airfoil_snake_manifold_saddle_data.csv")
+    gamma = table["gamma"]
+    v = (table["cl"] ** 2 + table["cd"] ** 2) ** -0.25
+    vx, vz = v * np.cos(gamma), -v * np.sin(gamma)
+    cx, cz = authors_manifold_curves()[2]
+    mid = cx.size // 2
+    d = np.hypot(vx - cx[mid], vz - cz[mid])
+    i = int(np.argmin(d))
+    return float(table["pitch"][i]), float(gamma[i]), float(v[i]), float(d[i])
+
+
 def acceleration_along(curves: AeroCurves, pitch: float, vx, vz):
     """Arc length from the first point and the acceleration magnitude (supplement §6.6, figure 3) along a curve."""
     return arclength(vx, vz), acceleration_magnitude(curves, pitch, np.asarray(vx), np.asarray(vz), outside="nan")
 
 
-__all__.append("acceleration_along")
+__all__ += ["acceleration_along", "authors_manifold_curves", "authors_manifold_saddle"]

@@ -163,3 +163,18 @@ def test_approach_times_reach_manifold_before_equilibrium():
     times = mf.approach_times(bundle, man, 1e-2)
     assert times.t_manifold.size > 0
     assert np.all(times.t_manifold <= times.t_equilibrium)
+
+
+def test_authors_third_order_curve_carries_the_printed_B3():
+    """The 2017 third-order curve is reproduced to its rounding only with the printed B_3 = -C_D'/2."""
+    curves = gl.load_glider("airfoil snake").curves
+    pitch, _, _, offset = mf.authors_manifold_saddle()
+    assert offset < 1e-5
+    saddle = next(e for e in gl.equilibria(curves, pitch) if e.kind == "saddle")
+    theirs = mf.authors_manifold_curves()
+    u = np.linspace(-0.2, 0.2, 40001)
+    derived = mf.manifold_expansion(curves, saddle)
+    with_b3 = mf.supplement_manifold_coefficients(curves, saddle, printed=("B_3",))
+    assert mf.distance_to_curve(*theirs[2], *derived.curve(u, 2)).max() < 1.5e-5
+    assert mf.distance_to_curve(*theirs[3], *with_b3.curve(u, 3)).max() < 1.5e-5
+    assert mf.distance_to_curve(*theirs[3], *derived.curve(u, 3)).max() > 4e-5
