@@ -17,6 +17,7 @@ __all__ = [
     "plot_expansion_curves",
     "plot_saddle_inset",
     "plot_acceleration_along",
+    "plot_eigen_view",
     "plot_manifolds_by_pitch",
     "plot_approach_times",
 ]
@@ -113,23 +114,59 @@ def plot_saddle_inset(expansion, manifold, u, references=None, ax=None, orders=(
     return ax
 
 
-def plot_acceleration_along(curves, pitch, paths, ax=None, log=True):
+def plot_acceleration_along(curves, pitch, paths, ax=None, log=True, colors=None, floor=1e-4):
     """Acceleration magnitude of the true field along curves, against arc length from their first point (§6.6).
 
     Parameters
     ----------
     paths : dict
         ``{label: (vx, vz)}``; each curve should start at the saddle.
+    colors : dict, optional
+        ``{label: colour}``; by default labels containing "2nd"/"3rd" get the
+        colours of :data:`ORDER_COLORS` and the others black.
+    floor : float
+        Lower limit of the (logarithmic) acceleration axis: at the saddle
+        itself the acceleration is zero.
     """
     ax = new_axes(ax, figsize=(6, 4))
-    for k, (label, (vx, vz)) in enumerate(paths.items()):
+    for label, (vx, vz) in paths.items():
         s, acc = acceleration_along(curves, pitch, vx, vz)
-        color = MANIFOLD_COLOR if "computed" in label else ORDER_COLORS.get(k + 1, None)
-        ax.plot(s, acc, label=label, color=color, lw=2 if "computed" in label else 1.3)
+        if colors and label in colors:
+            color = colors[label]
+        elif "2nd" in label:
+            color = ORDER_COLORS[2]
+        elif "3rd" in label:
+            color = ORDER_COLORS[3]
+        else:
+            color = MANIFOLD_COLOR
+        ax.plot(s, acc, label=label, color=color, lw=2 if color == MANIFOLD_COLOR else 1.3)
     ax.set_xlabel("arc length from the saddle, $s$")
     ax.set_ylabel(r"acceleration magnitude $|\hat{\mathbf{v}}'|$ (units of $g$)")
     if log:
         ax.set_yscale("log")
+        ax.set_ylim(bottom=floor)
+    ax.legend(fontsize=8, loc="lower center")
+    return ax
+
+
+def plot_eigen_view(expansion, manifold, u, references=None, ax=None, orders=(2, 3)):
+    """The same curves in the saddle's eigen-coordinates (x, y): y = h(x) (6.67) against the computed manifold.
+
+    Here the curvature that is invisible in the velocity plane shows: the
+    local approximations are the parabola a x^2 and the cubic a x^2 + b x^3.
+    """
+    ax = new_axes(ax, figsize=(6, 5))
+    u = np.asarray(u, dtype=float)
+    for order in orders:
+        ax.plot(u, expansion.h(u, order), color=ORDER_COLORS[order], lw=1.5, label=f"order {order} (glidelib)")
+    x, y = expansion.eigen_coordinates(manifold.vx, manifold.vz)
+    ax.plot(x, y, color=MANIFOLD_COLOR, lw=1.0, label="computed manifold", zorder=4)
+    for (label, (vx, vz)), marker in zip((references or {}).items(), ("o", "s", "^", "v")):
+        rx, ry = expansion.eigen_coordinates(vx, vz)
+        ax.plot(rx[::6], ry[::6], ls="none", marker=marker, ms=4, mfc="none", label=label, zorder=2)
+    ax.axhline(0.0, color="0.7", lw=0.6)
+    ax.set_xlabel("$x$ (along $e_u$)")
+    ax.set_ylabel("$y$ (along $e_s$)")
     ax.legend(fontsize=8)
     return ax
 
