@@ -578,6 +578,12 @@ def terminal_velocity_manifold(
     GlidelibError
         If no branch of the saddle's unstable manifold reaches a node.
     """
+    for name, value in (("offset", offset), ("arrival_tolerance", arrival_tolerance), ("max_time", max_time),
+                        ("max_length", max_length)):
+        if not (np.isfinite(value) and value > 0):
+            raise ValueError(f"{name} must be a positive finite number, got {value}")
+    if points < 10:
+        raise ValueError(f"points must be at least 10, got {points}")
     eqs = equilibria(curves, pitch)
     nodes = _stable(eqs)
     if not nodes:
@@ -619,15 +625,17 @@ def terminal_velocity_manifold(
         )
     node = nodes[0]
     branches = []
+    starts = []
     ex = manifold_expansion(curves, node, 3)
     for sign in (1.0, -1.0):
         start = ex.curve(sign * offset)
+        starts.append(np.hypot(start[0] - node.vx, start[1] - node.vz))
         sol = _integrate_orbit(curves, pitch, start, -1, max_time, max_length)
         branches.append(_resample_by_arclength(sol, points))
     first, second = branches
     vx = np.concatenate([first[0][::-1], [node.vx], second[0]])
     vz = np.concatenate([first[1][::-1], [node.vz], second[1]])
-    return TerminalVelocityManifold(vx, vz, "slow orbit", float(pitch), None, node, float(offset * np.hypot(1, ex.mbar)),
+    return TerminalVelocityManifold(vx, vz, "slow orbit", float(pitch), None, node, float(max(starts)),
                                     first.shape[1])
 
 

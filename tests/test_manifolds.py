@@ -2,7 +2,6 @@
 
 import numpy as np
 import pytest
-from scipy.optimize import minimize_scalar
 
 import glidelib as gl
 from glidelib import manifolds as mf
@@ -16,14 +15,18 @@ CURVES = gl.AeroCurves.from_polynomials(
 )
 
 
-def _fold():
-    """The fold: the largest pitch reached by the equilibrium family, and its angle of attack."""
-    res = minimize_scalar(lambda a: -equilibrium_state(CURVES, a)[0], bounds=(0.5, 0.75), method="bounded",
-                          options={"xatol": 1e-13})
-    return float(-res.fun), float(res.x)
+FOLD_PITCH, FOLD_ALPHA = gl.saddle_node_fold(CURVES, 0.5, 0.75)
 
 
-FOLD_PITCH, FOLD_ALPHA = _fold()
+def test_saddle_node_fold_is_where_the_determinant_vanishes():
+    tr, det = gl.trace_determinant(CURVES, FOLD_ALPHA)
+    _, det_lo = gl.trace_determinant(CURVES, FOLD_ALPHA - 0.01)
+    assert abs(det) < 1e-6 * abs(det_lo)
+    # independent: the largest pitch of the family by brute force on a fine grid
+    grid = np.linspace(0.5, 0.75, 200001)
+    assert FOLD_PITCH == pytest.approx(equilibrium_state(CURVES, grid)[0].max(), abs=1e-10)
+    with pytest.raises(gl.GlidelibError, match="no fold"):
+        gl.saddle_node_fold(CURVES, 0.2, 0.3)
 
 
 def _pair(pitch):
@@ -178,3 +181,13 @@ def test_authors_third_order_curve_carries_the_printed_B3():
     assert mf.distance_to_curve(*theirs[2], *derived.curve(u, 2)).max() < 1.5e-5
     assert mf.distance_to_curve(*theirs[3], *with_b3.curve(u, 3)).max() < 1.5e-5
     assert mf.distance_to_curve(*theirs[3], *derived.curve(u, 3)).max() > 4e-5
+
+
+def test_bad_arguments_are_refused():
+    with pytest.raises(ValueError, match="offset"):
+        mf.terminal_velocity_manifold(CURVES, FOLD_PITCH - 0.01, offset=-1.0)
+    saddle, _ = _pair(FOLD_PITCH - np.deg2rad(1.0))
+    with pytest.raises(ValueError, match="order"):
+        mf.manifold_expansion(CURVES, saddle, order=4)
+    with pytest.raises(ValueError, match="unknown printed"):
+        mf.supplement_manifold_coefficients(CURVES, saddle, printed=("Z_9",))
