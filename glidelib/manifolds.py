@@ -753,7 +753,7 @@ class ManifoldFit:
     c1, reduced_cubic : float
         Fit of x' = lambda_u x + c1 x^2 + cubic x^3 + ..., with x' from the true vector field at those points.
     u_max : float
-        The fit used the points with 0 < |x| <= u_max.
+        The fit used the points with 0 < abs(x) <= u_max.
     points : int
         How many.
     """
