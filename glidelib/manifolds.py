@@ -1006,9 +1006,20 @@ def _first_time(t, mask):
     return np.where(hit, t[first], np.nan)
 
 
-def approach_times(bundle: TrajectoryBundle, manifold: TerminalVelocityManifold, distance: float = 1e-2
-                   ) -> ApproachTimes:
+def approach_times(bundle: TrajectoryBundle, manifold: TerminalVelocityManifold, distance: float = 1e-2,
+                   extra_curves=()) -> ApproachTimes:
     """First times at which trajectories come within ``distance`` of the manifold and of its node.
+
+    Parameters
+    ----------
+    bundle : TrajectoryBundle
+    manifold : TerminalVelocityManifold
+        Its :meth:`~TerminalVelocityManifold.full_curve` is the curve measured against.
+    distance : float
+        What "near" means, in the rescaled velocity plane.
+    extra_curves : sequence of (vx, vz)
+        Further curves counted as part of the manifold (for example a
+        trajectory that the others are seen to converge onto).
 
     Trajectories that leave the valid range or never reach the node are dropped.
     """
@@ -1016,6 +1027,8 @@ def approach_times(bundle: TrajectoryBundle, manifold: TerminalVelocityManifold,
         raise ValueError(f"distance must be positive, got {distance}")
     cx, cy = manifold.full_curve()
     d_man = distance_to_curve(bundle.vx, bundle.vz, cx, cy)
+    for ex_x, ex_z in extra_curves:
+        d_man = np.minimum(d_man, distance_to_curve(bundle.vx, bundle.vz, ex_x, ex_z))
     d_eq = np.hypot(bundle.vx - manifold.node.vx, bundle.vz - manifold.node.vz)
     near = d_man <= distance
     t_m = _first_time(bundle.t, near)
