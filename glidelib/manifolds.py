@@ -499,9 +499,9 @@ def _integrate_orbit(curves, pitch, start, direction, max_time, max_length, stop
     for ev in (alpha_low, alpha_high, too_long):
         ev.terminal = True
         events.append(ev)
-    if stop_at is not None:
-        def arrived(t, y):
-            return np.hypot(y[0] - stop_at[0], y[1] - stop_at[1]) - stop_tol
+    for point in stop_at or ():
+        def arrived(t, y, point=point):
+            return np.hypot(y[0] - point[0], y[1] - point[1]) - stop_tol
         arrived.terminal = True
         events.append(arrived)
     sol = solve_ivp(rhs, (0.0, direction * max_time), [start[0], start[1], 0.0], method="DOP853",
@@ -541,6 +541,7 @@ def terminal_velocity_manifold(
     max_length: float = 1.0,
     beyond: bool = True,
     points: int = 2000,
+    target: Equilibrium | None = None,
 ) -> TerminalVelocityManifold:
     """The terminal velocity manifold at ``pitch``, computed by integration (supplement §6.4, main text §3).
 
@@ -560,6 +561,11 @@ def terminal_velocity_manifold(
 
     The integrated orbits are resampled to ``points`` points evenly spaced in
     arc length (from the solver's dense output).
+
+    Where several heteroclinic orbits exist (some pitches have two saddles and
+    three nodes), the one ending at the stable equilibrium of lowest angle of
+    attack is returned (then the saddle of lowest angle of attack); pass
+    ``target`` (one of the stable equilibria) to choose another.
 
     Parameters
     ----------
@@ -593,29 +599,34 @@ def terminal_velocity_manifold(
             "velocity manifold ends at one."
         )
     saddles = [e for e in eqs if e.kind == "saddle"]
+    if target is not None:
+        nodes = [e for e in nodes if abs(e.alpha - target.alpha) < 1e-9]
+        if not nodes:
+            raise ValueError("target must be one of the stable equilibria at this pitch (from glidelib.equilibria)")
+    found = []
     for saddle in saddles:
         ex = manifold_expansion(curves, saddle, 3)
         for sign in (1.0, -1.0):
-            u0 = sign * offset
-            start = ex.curve(u0)
-            node = min(nodes, key=lambda e: np.hypot(e.vx - start[0], e.vz - start[1]))
-            sol = _integrate_orbit(curves, pitch, start, +1, max_time, np.inf, stop_at=(node.vx, node.vz),
-                                   stop_tol=arrival_tolerance)
-            if sol.status == 1 and sol.t_events[3].size:
-                y = _resample_by_arclength(sol, points)
-                vx = np.concatenate([[saddle.vx], y[0]])
-                vz = np.concatenate([[saddle.vz], y[1]])
-                end = float(np.hypot(vx[-1] - node.vx, vz[-1] - node.vz))
-                bx, bz = np.empty(0), np.empty(0)
-                if beyond and node.kind == "stable node":
-                    bx, bz = _slow_branch_beyond(curves, pitch, node, (vx[-2], vz[-2]), offset, max_time,
-                                                 max_length, points)
-                return TerminalVelocityManifold(vx, vz, "heteroclinic", float(pitch), saddle, node, end,
-                                                vx.size - 1, bx, bz)
+            start = ex.curve(sign * offset)
+            sol = _integrate_orbit(curves, pitch, start, +1, max_time, np.inf,
+                                   stop_at=[(e.vx, e.vz) for e in nodes], stop_tol=arrival_tolerance)
+            hit = [k for k, te in enumerate(sol.t_events[3:]) if te.size]
+            if sol.status == 1 and hit:
+                found.append((saddle, nodes[hit[0]], sol))
+    if found:
+        saddle, node, sol = min(found, key=lambda f: (f[1].alpha, f[0].alpha))
+        y = _resample_by_arclength(sol, points)
+        vx = np.concatenate([[saddle.vx], y[0]])
+        vz = np.concatenate([[saddle.vz], y[1]])
+        end = float(np.hypot(vx[-1] - node.vx, vz[-1] - node.vz))
+        bx, bz = np.empty(0), np.empty(0)
+        if beyond and node.kind == "stable node":
+            bx, bz = _slow_branch_beyond(curves, pitch, node, (vx[-2], vz[-2]), offset, max_time, max_length, points)
+        return TerminalVelocityManifold(vx, vz, "heteroclinic", float(pitch), saddle, node, end, vx.size - 1, bx, bz)
     if saddles:
         raise GlidelibError(
-            f"at pitch {np.rad2deg(pitch):.3f} deg neither branch of the saddle's unstable manifold reaches a "
-            f"stable node within time {max_time}."
+            f"at pitch {np.rad2deg(pitch):.3f} deg no branch of a saddle's unstable manifold reaches "
+            f"{'the target' if target is not None else 'a stable equilibrium'} within time {max_time}."
         )
     nodes = _stable_nodes(eqs)
     if not nodes:

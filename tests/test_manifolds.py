@@ -191,3 +191,34 @@ def test_bad_arguments_are_refused():
         mf.manifold_expansion(CURVES, saddle, order=4)
     with pytest.raises(ValueError, match="unknown printed"):
         mf.supplement_manifold_coefficients(CURVES, saddle, printed=("Z_9",))
+
+
+def test_eigenbasis_convention_diagonalises_the_jacobian():
+    """P = [e_u e_s] with e_u = [-1, -mbar], e_s = [-1, -nbar] (6.61) gives P^-1 A P = diag(lambda_u, lambda_s) (6.63)."""
+    saddle, node = _pair(FOLD_PITCH - np.deg2rad(1.0))
+    for eq in (saddle, node):
+        ex = mf.manifold_expansion(CURVES, eq)
+        P = np.array([[-1.0, -1.0], [-ex.mbar, -ex.nbar]])
+        np.testing.assert_allclose(np.linalg.inv(P) @ eq.jacobian @ P, np.diag([ex.lambda_u, ex.lambda_s]),
+                                   atol=1e-12)
+        # the closed form (6.62) of P^-1
+        np.testing.assert_allclose(np.linalg.inv(P), np.array([[ex.nbar, -1], [-ex.mbar, 1]]) / (ex.mbar - ex.nbar),
+                                   rtol=1e-12)
+    # with this convention u > 0 points to smaller glide angles, where the node lies
+    est = mf.node_estimate(mf.manifold_expansion(CURVES, saddle), node)
+    assert est.u_node > 0 and node.gamma < saddle.gamma
+
+
+def test_multiple_equilibria_choose_the_connected_node():
+    curves = gl.load_glider("airfoil snake").curves
+    pitch = np.deg2rad(1.5)  # three nodes and two saddles in the valid range
+    eqs = gl.equilibria(curves, pitch)
+    assert sum(e.kind == "saddle" for e in eqs) == 2
+    man = mf.terminal_velocity_manifold(curves, pitch, beyond=False)
+    assert man.kind == "heteroclinic"
+    assert np.hypot(man.vx[-1] - man.node.vx, man.vz[-1] - man.node.vz) < 1e-8
+    stable = [e for e in eqs if e.kind.startswith("stable")]
+    assert man.node.alpha == pytest.approx(stable[0].alpha)  # the lowest-alpha node is preferred
+    other = mf.terminal_velocity_manifold(curves, pitch, beyond=False, target=stable[1])
+    assert np.hypot(other.vx[-1] - stable[1].vx, other.vz[-1] - stable[1].vz) < 1e-8
+    assert other.saddle is not None

@@ -6,7 +6,7 @@ import numpy as np
 
 from ..equilibria import equilibria
 from ..manifolds import acceleration_along
-from .style import KIND_COLORS, equilibrium_legend_handles, new_axes, plot_equilibria
+from .style import equilibrium_legend_handles, new_axes, plot_equilibria
 
 __all__ = [
     "MANIFOLD_COLOR",
