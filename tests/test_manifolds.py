@@ -222,3 +222,31 @@ def test_multiple_equilibria_choose_the_connected_node():
     other = mf.terminal_velocity_manifold(curves, pitch, beyond=False, target=stable[1])
     assert np.hypot(other.vx[-1] - stable[1].vx, other.vz[-1] - stable[1].vz) < 1e-8
     assert other.saddle is not None
+
+
+def test_supplement_structure_of_eigenbasis_coefficients():
+    """The printed a_i, b_i, c_i, d_i (under 6.63-6.65), a~_1, b~_1, k_1, g_1 (§6.4) follow from the derivation."""
+    import sympy as sp
+
+    d = mf.symbolic_manifold_coefficients()
+    s = d["symbols"]
+    F, m, n = s["F"], s["mbar"], s["nbar"]
+    a1, b1, c1 = F[(0, 2, 0)], F[(0, 1, 1)], F[(0, 0, 2)]  # a^1, b^1, c^1 (quadratic terms of F^1)
+    a2, b2, c2 = F[(1, 2, 0)], F[(1, 1, 1)], F[(1, 0, 2)]
+    ai = [a1 + b1 * m + c1 * m**2, 2 * a1 + b1 * (m + n) + 2 * c1 * m * n, a1 + b1 * n + c1 * n**2]
+    bi = [a2 + b2 * m + c2 * m**2, 2 * a2 + b2 * (m + n) + 2 * c2 * m * n, a2 + b2 * n + c2 * n**2]
+    for k, monomial in enumerate([(2, 0), (1, 1), (0, 2)]):
+        assert sp.simplify(d["f"][monomial] - (n * ai[k] - bi[k]) / (m - n)) == 0  # c_i
+        assert sp.simplify(d["g"][monomial] - (-m * ai[k] + bi[k]) / (m - n)) == 0  # d_i
+    A = [F[(0, 3, 0)], F[(0, 2, 1)], F[(0, 1, 2)], F[(0, 0, 3)]]
+    B = [F[(1, 3, 0)], F[(1, 2, 1)], F[(1, 1, 2)], F[(1, 0, 3)]]
+    at1 = -(A[0] + A[1] * m + A[2] * m**2 + A[3] * m**3)
+    bt1 = -(B[0] + B[1] * m + B[2] * m**2 + B[3] * m**3)
+    assert sp.simplify(d["f"][(3, 0)] - (n * at1 - bt1) / (m - n)) == 0  # k_1
+    assert sp.simplify(d["g"][(3, 0)] - (-m * at1 + bt1) / (m - n)) == 0  # g_1
+    fg = s["fg"]
+    lu, ls = s["lambda_u"], s["lambda_s"]
+    assert sp.simplify(d["a"] - fg["d1"] / (2 * lu - ls)) == 0
+    a = s["a"]
+    assert sp.simplify(d["b"] - (fg["g1"] - a * (2 * fg["c1"] - fg["d2"])) / (3 * lu - ls)) == 0
+    assert sp.simplify(d["reduced"][3] - (fg["c2"] * a + fg["k1"])) == 0
