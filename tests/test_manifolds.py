@@ -250,3 +250,11 @@ def test_supplement_structure_of_eigenbasis_coefficients():
     a = s["a"]
     assert sp.simplify(d["b"] - (fg["g1"] - a * (2 * fg["c1"] - fg["d2"])) / (3 * lu - ls)) == 0
     assert sp.simplify(d["reduced"][3] - (fg["c2"] * a + fg["k1"])) == 0
+
+
+def test_negative_trace_saddle_exists_for_the_snake():
+    """Errata E6.12: tau < 0 and tau^2 - 4 Delta > 0 do not make a node; the snake has such a saddle at 1 deg."""
+    curves = gl.load_glider("airfoil snake").curves
+    saddle = next(e for e in gl.equilibria(curves, np.deg2rad(1.0)) if e.kind == "saddle")
+    assert saddle.trace < 0 and saddle.trace**2 - 4 * saddle.determinant > 0 and saddle.determinant < 0
+    assert saddle.alpha_deg == pytest.approx(41.24, abs=0.01)
