@@ -8,6 +8,11 @@ parts:
       - file: book/scaling
       - file: book/constant_coefficients
       - file: book/kinematics
+      - file: book/polar_diagrams
+      - file: book/manifolds
+  - caption: Appendix
+    chapters:
+      - file: book/errata
   - caption: Reference
     chapters:
       - file: book/api

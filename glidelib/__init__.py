@@ -18,6 +18,14 @@ from .errors import (
     UnknownGliderError,
 )
 from .gliders import Glider, gliders, load_glider
+from .expansion import PolarExpansion, compare_with_supplement, fit_polar_field, polar_expansion
+from .manifolds import (
+    ManifoldExpansion,
+    TerminalVelocityManifold,
+    manifold_expansion,
+    saddle_node_fold,
+    terminal_velocity_manifold,
+)
 from .model import (
     acceleration_magnitude,
     angle_of_attack,
@@ -70,6 +78,9 @@ __all__ = [
     "Equilibrium",
     "GlideScales",
     "Glider",
+    "ManifoldExpansion",
+    "PolarExpansion",
+    "TerminalVelocityManifold",
     "GlidelibError",
     "NoEquilibriumError",
     "OutOfRangeError",
@@ -80,24 +91,30 @@ __all__ = [
     "cartesian_rhs",
     "check_criteria",
     "classify",
+    "compare_with_supplement",
     "derive_equilibrium_jacobian",
     "epsilon",
     "epsilon_from_wing_loading",
     "epsilon_table",
     "equilibria",
     "equilibrium_at",
+    "fit_polar_field",
     "glide_angle",
     "gliders",
     "load_glider",
+    "manifold_expansion",
     "node_focus_boundary",
+    "polar_expansion",
     "polar_jacobian",
     "polar_rhs",
     "saddle_criterion",
+    "saddle_node_fold",
     "simulate_glide",
     "stability_along_branch",
     "stability_criterion",
     "stable_equilibrium_criterion",
     "tau_delta",
+    "terminal_velocity_manifold",
     "trace_determinant",
 ]
 
