@@ -41,6 +41,8 @@ class _Polynomial:
     def describe(self) -> str:
         return f"polynomial of degree {self.coefs.size - 1} in (alpha - {self.alpha0:.4g})"
 
+    knots = np.empty(0)
+
 
 class _Spline:
     """B-spline with precomputed derivatives (derivatives above the degree are zero)."""
@@ -62,6 +64,10 @@ class _Spline:
 
     def describe(self) -> str:
         return f"spline k={self.k}, s={self.s:g} on {self.n_points} points"
+
+    @property
+    def knots(self) -> np.ndarray:
+        return np.unique(self._derivs[0].t)
 
 
 def validate_angles(alpha, name: str = "alpha", min_points: int = 1) -> np.ndarray:
@@ -306,6 +312,16 @@ class AeroCurves:
         return tuple(self.cl(alpha, n, outside) for n in range(4)) + tuple(
             self.cd(alpha, n, outside) for n in range(4)
         )
+
+    @property
+    def knots(self) -> np.ndarray:
+        """Angles (rad, inside the valid range) where the curves are joined from
+        polynomial pieces, so that some derivative jumps there; empty for
+        polynomial and constant curves. Taylor expansions about a point are
+        only meaningful up to the nearest knot."""
+        lo, hi = self.alpha_range
+        k = np.union1d(self._cl.knots, self._cd.knots)
+        return k[(k > lo) & (k < hi)]
 
     @property
     def alpha_range_deg(self) -> tuple[float, float]:

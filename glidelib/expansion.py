@@ -247,15 +247,9 @@ def smooth_radius(curves: AeroCurves, alpha: float) -> float:
     """
     lo, hi = curves.alpha_range
     d = min(alpha - lo, hi - alpha)
-    for part in (curves._cl, curves._cd):  # the spline knots, if any
-        derivs = getattr(part, "_derivs", None)
-        spline = derivs[0] if derivs else None
-        knots = getattr(spline, "t", None)
-        if knots is not None:
-            inner = np.unique(knots)
-            inner = inner[(inner > lo) & (inner < hi)]
-            if inner.size:
-                d = min(d, float(np.min(np.abs(inner - alpha))))
+    knots = curves.knots
+    if knots.size:
+        d = min(d, float(np.min(np.abs(knots - alpha))))
     return float(d)
 
 

@@ -113,3 +113,15 @@ def test_derivative_order_checked():
     c = gl.AeroCurves.constant(1, 1)
     with pytest.raises(ValueError, match="derivative order"):
         c.cl(0.0, 4)
+
+
+def test_knots_are_where_the_third_derivative_jumps():
+    alpha = np.linspace(0, 1, 9)
+    c = gl.AeroCurves.fit(alpha, np.sin(3 * alpha), 0.1 + alpha**2, k=3)
+    assert c.knots.size > 0
+    assert np.all((c.knots > 0) & (c.knots < 1))
+    for k in c.knots:
+        jump = c.cl(k + 1e-9, 3) - c.cl(k - 1e-9, 3)
+        assert abs(jump) > 1e-6
+    assert gl.AeroCurves.from_polynomials([0, 1], [1]).knots.size == 0
+    assert gl.AeroCurves.constant(1, 1).knots.size == 0
