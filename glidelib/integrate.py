@@ -265,8 +265,9 @@ def integrate(
     v0 : array_like, shape (n, 2) or (n, 4)
         Initial rescaled velocities (vx, vz); with ``positions=True`` also
         (vx, vz, x, z) (positions default to 0).
-    t_max : float
-        Longest rescaled time to integrate (the supplement uses 30).
+    t_max : float or array_like (n,)
+        Longest rescaled time to integrate (the supplement uses 30), one
+        for all or one per initial condition.
     direction : {1, -1}
         Forward (+1) or backward (-1) in time.
     backward : bool
@@ -303,13 +304,16 @@ def integrate(
     pitch = float(pitch)
     if not np.isfinite(pitch):
         raise ValueError(f"pitch must be a finite angle in radians, got {pitch}")
-    t_max = float(t_max)
-    if not (t_max > 0 and np.isfinite(t_max)):
-        raise ValueError(f"t_max must be a positive finite time, got {t_max}")
+    t_end = np.asarray(t_max, dtype=float)
+    if not np.all((t_end > 0) & np.isfinite(t_end)):
+        raise ValueError(f"t_max must be a positive finite time (or one per initial condition), got {t_max}")
     if not (rtol > 0 and atol > 0):
         raise ValueError("rtol and atol must be positive")
     y0 = _check_v0(v0, positions)
     n, d = y0.shape
+    if t_end.ndim == 1 and t_end.shape != (n,) or t_end.ndim > 1:
+        raise ValueError(f"t_max must be one time or one per initial condition ({n}), got shape {t_end.shape}")
+    t_end = np.broadcast_to(t_end, (n,)).copy()
     sign = float(direction)
     accel = _velocity_rhs(curves, pitch)
 
@@ -374,7 +378,7 @@ def integrate(
         f[active] = rhs(y[active])
     h = np.zeros(n)
     if active.size:
-        h[active] = _initial_step(rhs, y[active], f[active], rtol, atol, t_max) if first_step is None else float(first_step)
+        h[active] = _initial_step(rhs, y[active], f[active], rtol, atol, t_end[active]) if first_step is None else float(first_step)
     steps = np.zeros(n, dtype=int)
     rejected_last = np.zeros(n, dtype=bool)
 
@@ -385,7 +389,7 @@ def integrate(
 
     while active.size:
         ya, fa = y[active], f[active]
-        remaining = t_max - s_now[active]
+        remaining = t_end[active] - s_now[active]
         ha = np.minimum(h[active], remaining)
         y_new, f_new, err, k = dopri_step(rhs, ya, fa, ha)
         scale = atol + rtol * np.maximum(np.abs(ya), np.abs(y_new))
@@ -425,7 +429,7 @@ def integrate(
             f[glob] = f_new[ia]
             s_now[glob] = s_end
             g_prev[glob] = g_new
-            at_end = ~hit & (s_end >= t_max * (1 - 1e-13))
+            at_end = ~hit & (s_end >= t_end[glob] * (1 - 1e-13))
             for j in np.flatnonzero(at_end):
                 reasons[glob[j]] = "t_max"
             done[ia[at_end]] = True

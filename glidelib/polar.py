@@ -345,7 +345,10 @@ def polar_diagram(
         Distance from a saddle along its eigenvectors where the manifold
         branches start.
     manifold_t_max : float, optional
-        Longest time of the manifold branches (default ``t_max``).
+        Longest time of the manifold branches. By default ``t_max`` plus the
+        time ``log(0.1 / manifold_offset) / |lambda|`` the branch needs to get
+        0.1 away from the saddle, so that a weakly unstable saddle's branches
+        are as long as the other curves.
     low_acceleration : float
         Threshold of the low-acceleration region |a| < threshold (units of g).
     grid : int
@@ -396,15 +399,17 @@ def polar_diagram(
     bwd0 = np.concatenate([seeds[directions < 0]] + [s for _, s, _, _ in starts]).reshape(-1, 2)
     n_fwd_seeds = int(np.sum(directions > 0))
     n_bwd_seeds = int(np.sum(directions < 0))
-    if manifold_t_max is not None and saddles:
-        # different end times: integrate the branches on their own
-        fwd = integrate(curves, pitch, fwd0[:n_fwd_seeds], t_max, box=box, rtol=rtol, atol=atol) if n_fwd_seeds else ()
-        fwd += integrate(curves, pitch, fwd0[n_fwd_seeds:], manifold_t_max, box=box, rtol=rtol, atol=atol)
-        bwd = integrate(curves, pitch, bwd0[:n_bwd_seeds], t_max, box=box, backward=True, rtol=rtol, atol=atol) if n_bwd_seeds else ()
-        bwd += integrate(curves, pitch, bwd0[n_bwd_seeds:], manifold_t_max, box=box, backward=True, rtol=rtol, atol=atol)
-    else:
-        fwd = integrate(curves, pitch, fwd0, t_max, box=box, rtol=rtol, atol=atol) if len(fwd0) else ()
-        bwd = integrate(curves, pitch, bwd0, t_max, box=box, backward=True, rtol=rtol, atol=atol) if len(bwd0) else ()
+    # a branch needs about log(0.1 / offset) / |lambda| to leave the saddle's
+    # neighbourhood (slow for a weak eigenvalue), then the usual time
+    t_fwd = np.full(len(fwd0), float(t_max))
+    t_bwd = np.full(len(bwd0), float(t_max))
+    for k, (_, _, ev, _) in enumerate(starts):
+        escape = np.log(max(0.1 / manifold_offset, 1.0)) / np.abs(ev)
+        base = float(t_max if manifold_t_max is None else manifold_t_max)
+        t_fwd[n_fwd_seeds + 2 * k: n_fwd_seeds + 2 * k + 2] = base + (escape[0] if manifold_t_max is None else 0.0)
+        t_bwd[n_bwd_seeds + 2 * k: n_bwd_seeds + 2 * k + 2] = base + (escape[1] if manifold_t_max is None else 0.0)
+    fwd = integrate(curves, pitch, fwd0, t_fwd, box=box, rtol=rtol, atol=atol) if len(fwd0) else ()
+    bwd = integrate(curves, pitch, bwd0, t_bwd, box=box, backward=True, rtol=rtol, atol=atol) if len(bwd0) else ()
 
     trajectories = [None] * len(seeds)
     for i, tr in zip(np.flatnonzero(directions > 0), fwd[:n_fwd_seeds]):

@@ -225,3 +225,15 @@ def test_trajectories_stay_inside_until_their_last_point(snake, gamma_deg, speed
         assert border < 1e-9
     else:
         assert tr.reason == "t_max" and abs(tr.t[-1]) == pytest.approx(15.0)
+
+
+def test_one_end_time_per_trajectory(snake):
+    trajs = integrate(snake, PITCH, [[1.0, -0.1], [1.0, -0.1]], t_max=[1.0, 2.5])
+    assert [t.reason for t in trajs] == ["t_max", "t_max"]
+    assert trajs[0].t[-1] == pytest.approx(1.0, abs=1e-12)
+    assert trajs[1].t[-1] == pytest.approx(2.5, abs=1e-12)
+    # the shared part of the two identical glides agrees with a separate run
+    (alone,) = integrate(snake, PITCH, [[1.0, -0.1]], t_max=1.0)
+    np.testing.assert_allclose(trajs[0].end, alone.end, atol=1e-13)
+    with pytest.raises(ValueError, match="one per initial condition"):
+        integrate(snake, PITCH, [[1.0, -0.1]], t_max=[1.0, 2.0])

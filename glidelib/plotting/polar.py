@@ -336,7 +336,8 @@ def plot_coefficients(glider, ax=None, quantity="cl", points=400):
         pa, pv = glider.alpha_cl, glider.cl / glider.cd
     else:
         pa, pv = np.array([]), np.array([])
-    ax.plot(np.rad2deg(pa), pv, "o", ms=3.5, mfc="white", color=color, label=f"{label} data")
+    if pa.size:
+        ax.plot(np.rad2deg(pa), pv, "o", ms=3.5, mfc="white", color=color, label=f"{label} data")
     ax.plot(np.rad2deg(a), fit, color=color, label=f"{label} fit")
     ax.set_xlabel(r"$\alpha$ (deg)")
     ax.set_ylabel(label)
