@@ -7,6 +7,7 @@ parts:
       - file: book/linear_stability
       - file: book/scaling
       - file: book/constant_coefficients
+      - file: book/polar_diagrams
   - caption: Reference
     chapters:
       - file: book/api

@@ -146,7 +146,7 @@ class PitchPlayer:
         return len(self.html.encode())
 
 
-def pitch_player(glider: str, pitches_deg, *, dpi: int = 60, figsize=(6.4, 4.6),
+def pitch_player(glider: str, pitches_deg, *, dpi: int = 66, figsize=(7.6, 4.6),
                  n_seeds: int = 100, grid: int = 121, nullclines=()) -> PitchPlayer:
     """Precompute a glider's polar diagrams over ``pitches_deg`` and wrap them in an HTML player.
 
@@ -174,7 +174,7 @@ def pitch_player(glider: str, pitches_deg, *, dpi: int = 60, figsize=(6.4, 4.6),
     diagrams = [polar_diagram(g, np.deg2rad(p), n_seeds=n_seeds, grid=grid) for p in pitches]
     with _style():
         fig, ax = plt.subplots(figsize=figsize, dpi=dpi)
-        fig.subplots_adjust(left=0.1, right=0.62, bottom=0.12, top=0.92)
+        fig.subplots_adjust(left=0.09, right=0.56, bottom=0.12, top=0.92)
 
         def frame(i):
             ax.clear()
