@@ -191,7 +191,7 @@ class Trajectory:
 
     @property
     def duration(self) -> float:
-        """|t_end - t_start|."""
+        """Length of the time interval covered, ``abs(t[-1] - t[0])``."""
         return float(abs(self.t[-1] - self.t[0]))
 
     def __len__(self) -> int:

@@ -123,11 +123,12 @@ class PolarDiagram:
         ``contour(vx_grid, vz_grid, ...)``), with the curves extrapolated
         outside their range; mask with ``extrapolated``.
     acceleration : ndarray (p, m)
-        |a| = hypot(vx', vz').
+        The acceleration magnitude ``hypot(vx', vz')``.
     extrapolated : ndarray (p, m) of bool
         True where alpha is outside the curves' valid range.
     low_acceleration : ndarray (p, m) of bool
-        True where |a| < ``low_acceleration_threshold`` and not extrapolated.
+        True where the acceleration magnitude is below
+        ``low_acceleration_threshold`` and not extrapolated.
     low_acceleration_threshold : float
     """
 
@@ -350,7 +351,7 @@ def polar_diagram(
         0.1 away from the saddle, so that a weakly unstable saddle's branches
         are as long as the other curves.
     low_acceleration : float
-        Threshold of the low-acceleration region |a| < threshold (units of g).
+        Threshold of the low-acceleration region ``abs(a) < threshold`` (units of g).
     grid : int
         Points per axis of the evaluation grid.
     rtol, atol : float
@@ -466,7 +467,7 @@ class GlideHistory:
     i_max_gamma : int
         Sample of the largest glide angle.
     i_low_acceleration : int or None
-        First sample after which |a| stays below ``threshold`` to the end,
+        First sample after which the acceleration magnitude stays below ``threshold`` to the end,
         None if it never does.
     threshold : float
     reason : str
