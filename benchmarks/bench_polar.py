@@ -4,7 +4,9 @@ Builds the whole diagram with :func:`glidelib.polar_diagram` (160 seeded
 trajectories, the saddle's four manifold branches, the grids) and, in the
 same run, integrates the same 164 initial conditions one by one with
 ``scipy.integrate.solve_ivp`` (RK45, the same Dormand–Prince 5(4) pair, the
-same rtol/atol, the same stopping events). Prints both times and the ratio.
+same rtol/atol, the same stopping events). Prints both times and the ratio,
+and the time of one redraw of the interactive explorer (diagram + figure
+rendered to PNG, as in Jupyter).
 
     PYTHONPATH=. GLIDELIB_DATA=../shared/data python benchmarks/bench_polar.py
 """
@@ -13,11 +15,18 @@ from __future__ import annotations
 
 import time
 
-import numpy as np
-from scipy.integrate import solve_ivp
+import io
 
-import glidelib as gl
-from glidelib.integrate import DEFAULT_BOX
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from scipy.integrate import solve_ivp  # noqa: E402
+
+import glidelib as gl  # noqa: E402
+from glidelib.integrate import DEFAULT_BOX  # noqa: E402
+from glidelib.widgets import _draw  # noqa: E402
 
 RTOL, ATOL = 1e-9, 1e-11
 
@@ -71,6 +80,16 @@ def main():
     print(f"solve_ivp loop (trajectories only):    {t_loop:8.3f} s")
     print(f"ratio loop / batch:                    {t_loop / t_batch:8.1f} x")
     print(f"largest end-point difference:          {dev:8.1e}")
+
+    def frame():
+        fig, ax = plt.subplots(figsize=(7.5, 5))
+        _draw(g, 5.0, ax, legend="outside")
+        buf = io.BytesIO()
+        fig.savefig(buf, format="png")
+        plt.close(fig)
+
+    t_frame, _ = best_of(frame, 3)
+    print(f"explorer redraw (diagram + PNG):       {t_frame:8.3f} s")
 
 
 if __name__ == "__main__":

@@ -237,3 +237,26 @@ def test_one_end_time_per_trajectory(snake):
     np.testing.assert_allclose(trajs[0].end, alone.end, atol=1e-13)
     with pytest.raises(ValueError, match="one per initial condition"):
         integrate(snake, PITCH, [[1.0, -0.1]], t_max=[1.0, 2.0])
+
+
+class _NanAbove:
+    """A coefficient curve that is NaN above alpha = 0.5 rad (a broken fit)."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def __call__(self, alpha, n):
+        a = np.asarray(alpha, dtype=float)
+        return np.where(a > 0.5, np.nan, self.value if n == 0 else 0.0)
+
+    def describe(self):
+        return "test curve"
+
+
+def test_step_size_reason_when_the_equations_break_down():
+    curves = gl.AeroCurves(_NanAbove(0.3), _NanAbove(0.3), (-1.0, 1.0), "broken")
+    # gamma = 20 deg < 0.5 rad, steepening towards the NaN region
+    g = np.deg2rad(20.0)
+    (tr,) = integrate(curves, 0.0, [[0.3 * np.cos(g), -0.3 * np.sin(g)]], t_max=10.0)
+    assert tr.reason == "step_size"
+    assert gl.angle_of_attack(tr.vx[-1], tr.vz[-1], 0.0) == pytest.approx(0.5, abs=1e-6)

@@ -225,3 +225,24 @@ def test_pitch_player_html_structure():
     assert p.html.count("data:image/png;base64") == 2 or p.html.count("image/png") >= 2
     assert p.size_bytes < 1_000_000
     assert "2 frames" in repr(p)
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=12, deadline=None)
+@given(pitch_deg=st.floats(min_value=-60.0, max_value=55.0))
+def test_every_diagram_stays_in_its_region(snake, pitch_deg):
+    p = np.deg2rad(pitch_deg)
+    d = polar_diagram(snake, p, n_seeds=24, grid=9, t_max=10.0)
+    lo, hi = snake.curves.alpha_range
+    (x0, x1), (z0, z1) = d.box
+    tol = 1e-9
+    for tr in d.trajectories + tuple(b for s in d.separatrices for b in s.branches):
+        alpha = gl.angle_of_attack(tr.vx, tr.vz, p)
+        assert np.all((alpha >= lo - tol) & (alpha <= hi + tol))
+        assert np.all((tr.vx >= x0 - tol) & (tr.vx <= x1 + tol) & (tr.vz >= z0 - tol) & (tr.vz <= z1 + tol))
+    assert len(d.separatrices) == sum(e.kind == "saddle" for e in d.equilibria)
+    for e in d.equilibria:
+        assert lo <= e.alpha <= hi and x0 <= e.vx <= x1 and z0 <= e.vz <= z1
