@@ -200,7 +200,7 @@ class Trajectory:
     def __repr__(self) -> str:
         way = "forward" if self.direction > 0 else "backward"
         return (
-            f"Trajectory({way}, {self.t.size} points, t {self.t[0]:.4g} to {self.t[-1]:.4g}, "
+            f"Trajectory({way}, {self.t.size} points, t {self.t[0] + 0.0:.4g} to {self.t[-1] + 0.0:.4g}, "
             f"(vx, vz) ({self.vx[0]:.4f}, {self.vz[0]:.4f}) -> ({self.vx[-1]:.4f}, "
             f"{self.vz[-1]:.4f}), stopped: {self.reason})"
         )

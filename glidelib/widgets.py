@@ -84,9 +84,11 @@ def explorer(glider: str = "airfoil snake", pitch_deg: float | None = None, *,
                 print(err)
 
     def new_glider(change):
-        gl = load_glider(change["new"])
-        slider.value = float(gl.pitches_deg[-1])
-        redraw()
+        target = float(load_glider(change["new"]).pitches_deg[-1])
+        if slider.value != target:
+            slider.value = target  # the slider's observer redraws
+        else:
+            redraw()
 
     menu.observe(new_glider, names="value")
     slider.observe(redraw, names="value")
