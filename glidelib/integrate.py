@@ -27,7 +27,6 @@ result into one frozen :class:`Trajectory` per initial condition.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Sequence
 
 import numpy as np
 

@@ -246,3 +246,12 @@ def test_every_diagram_stays_in_its_region(snake, pitch_deg):
     assert len(d.separatrices) == sum(e.kind == "saddle" for e in d.equilibria)
     for e in d.equilibria:
         assert lo <= e.alpha <= hi and x0 <= e.vx <= x1 and z0 <= e.vz <= z1
+
+
+def test_manifold_starts_need_a_saddle(diagram):
+    node = [e for e in diagram.equilibria if e.kind == "stable node"][0]
+    with pytest.raises(ValueError, match="need a saddle"):
+        saddle_manifold_starts(node)
+    unstable, stable, ev, vec = saddle_manifold_starts(diagram.saddles[0], offset=1e-3)
+    np.testing.assert_allclose(unstable.mean(axis=0), [diagram.saddles[0].vx, diagram.saddles[0].vz], atol=1e-15)
+    np.testing.assert_allclose(np.linalg.norm(stable[0] - stable[1]), 2e-3)
