@@ -56,19 +56,22 @@ def _inside_seeds(curves, pitch, n, seed):
 
 
 @pytest.mark.parametrize("backward", [False, True])
-def test_end_points_match_dop853_reference(snake, backward):
-    v0 = _inside_seeds(snake, PITCH, 30, seed=1 + backward)
-    trajs = integrate(snake, PITCH, v0, backward=backward)
+@pytest.mark.parametrize("name, pitch_deg", [("airfoil snake", 5.0), ("airfoil squirrel", 0.0)])
+def test_end_points_match_dop853_reference(name, pitch_deg, backward):
+    curves, pitch = gl.load_glider(name).curves, np.deg2rad(pitch_deg)
+    v0 = _inside_seeds(curves, pitch, 30, seed=1 + backward)
+    trajs = integrate(curves, pitch, v0, backward=backward)
     reasons = set()
     for y0, tr in zip(v0, trajs):
-        sol, reason = _reference(snake, PITCH, y0, backward=backward)
+        sol, reason = _reference(curves, pitch, y0, backward=backward)
         assert tr.reason == reason
         reasons.add(reason)
         np.testing.assert_allclose(tr.end, sol.y[:, -1], atol=1e-6, rtol=0)
         assert tr.t[-1] == pytest.approx(sol.t[-1], abs=1e-4)
         assert np.all(np.diff(tr.t) * (-1 if backward else 1) > 0)
-    # the sample exercises more than one way of stopping
-    assert len(reasons) >= 2
+    # the snake's sample exercises more than one way of stopping
+    if name == "airfoil snake":
+        assert len(reasons) >= 2
 
 
 def test_positions_match_reference(snake):
