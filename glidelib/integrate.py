@@ -206,13 +206,13 @@ class Trajectory:
 
 
 def _velocity_rhs(curves: AeroCurves, pitch: float):
-    cl, cd = curves._cl, curves._cd  # noqa: SLF001 - the fast path of AeroCurves(outside="extrapolate")
-
+    # within a step the stages may poke past the data range: extrapolate there,
+    # the stopping events then put the trajectory's end on the border
     def accel(vx, vz):
         v = np.hypot(vx, vz)
         alpha = pitch - np.arctan2(vz, vx)
-        c_l = cl(alpha, 0)
-        c_d = cd(alpha, 0)
+        c_l = curves.cl(alpha, outside="extrapolate")
+        c_d = curves.cd(alpha, outside="extrapolate")
         return v * (-c_l * vz - c_d * vx), v * (c_l * vx - c_d * vz) - 1.0
 
     return accel
