@@ -22,6 +22,10 @@ Butcher tableau and the coefficients of its quartic dense output, class
 (:func:`dopri_step`), and a driver (:func:`integrate`) controls step sizes,
 locates stopping events on the dense output (Illinois root finding), and packs the
 result into one frozen :class:`Trajectory` per initial condition.
+
+The package exports the function as ``glidelib.integrate``, which hides this
+module's name on the package: reach the module's other names with
+``from glidelib.integrate import DormandPrince54, dopri_step``.
 """
 
 from __future__ import annotations
