@@ -84,9 +84,11 @@ def explorer(glider: str = "airfoil snake", pitch_deg: float | None = None, *,
                 print(err)
 
     def new_glider(change):
-        gl = load_glider(change["new"])
-        slider.value = float(gl.pitches_deg[-1])
-        redraw()
+        target = float(load_glider(change["new"]).pitches_deg[-1])
+        if slider.value != target:
+            slider.value = target  # the slider's observer redraws
+        else:
+            redraw()
 
     menu.observe(new_glider, names="value")
     slider.observe(redraw, names="value")
@@ -146,7 +148,7 @@ class PitchPlayer:
         return len(self.html.encode())
 
 
-def pitch_player(glider: str, pitches_deg, *, dpi: int = 60, figsize=(6.4, 4.6),
+def pitch_player(glider: str, pitches_deg, *, dpi: int = 66, figsize=(7.6, 4.6),
                  n_seeds: int = 100, grid: int = 121, nullclines=()) -> PitchPlayer:
     """Precompute a glider's polar diagrams over ``pitches_deg`` and wrap them in an HTML player.
 
@@ -174,7 +176,7 @@ def pitch_player(glider: str, pitches_deg, *, dpi: int = 60, figsize=(6.4, 4.6),
     diagrams = [polar_diagram(g, np.deg2rad(p), n_seeds=n_seeds, grid=grid) for p in pitches]
     with _style():
         fig, ax = plt.subplots(figsize=figsize, dpi=dpi)
-        fig.subplots_adjust(left=0.1, right=0.62, bottom=0.12, top=0.92)
+        fig.subplots_adjust(left=0.09, right=0.56, bottom=0.12, top=0.92)
 
         def frame(i):
             ax.clear()
