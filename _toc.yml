@@ -7,7 +7,13 @@ parts:
       - file: book/linear_stability
       - file: book/scaling
       - file: book/constant_coefficients
+      - file: book/kinematics
+      - file: book/polar_diagrams
       - file: book/hopf
+      - file: book/manifolds
+  - caption: Appendix
+    chapters:
+      - file: book/errata
   - caption: Reference
     chapters:
       - file: book/api

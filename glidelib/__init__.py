@@ -21,6 +21,14 @@ from .errors import (
 )
 from .hopf import HopfAnalysis, hopf_analysis
 from .gliders import Glider, gliders, load_glider
+from .expansion import PolarExpansion, compare_with_supplement, fit_polar_field, polar_expansion
+from .manifolds import (
+    ManifoldExpansion,
+    TerminalVelocityManifold,
+    manifold_expansion,
+    saddle_node_fold,
+    terminal_velocity_manifold,
+)
 from .model import (
     acceleration_magnitude,
     angle_of_attack,
@@ -42,6 +50,18 @@ from .stability import (
     stability_criterion,
     stable_equilibrium_criterion,
 )
+from . import kinematics  # registers the "kinematic squirrel" glider
+from .kinematics import (
+    BinnedCoefficients,
+    KinematicCurves,
+    SquirrelTrial,
+    bin_coefficients,
+    bootstrap_curves,
+    kinematic_curves,
+    load_squirrel_trials,
+    moving_window_derivative,
+    select_trials,
+)
 
 __version__ = "0.1.0"
 
@@ -58,10 +78,23 @@ __all__ = [
     "limit_cycle_branch",
     "periodic_orbit",
     "AeroCurves",
+    "BinnedCoefficients",
+    "KinematicCurves",
+    "SquirrelTrial",
+    "bin_coefficients",
+    "bootstrap_curves",
+    "kinematic_curves",
+    "kinematics",
+    "load_squirrel_trials",
+    "moving_window_derivative",
+    "select_trials",
     "DataFileError",
     "Equilibrium",
     "GlideScales",
     "Glider",
+    "ManifoldExpansion",
+    "PolarExpansion",
+    "TerminalVelocityManifold",
     "GlidelibError",
     "NoEquilibriumError",
     "OutOfRangeError",
@@ -72,24 +105,30 @@ __all__ = [
     "cartesian_rhs",
     "check_criteria",
     "classify",
+    "compare_with_supplement",
     "derive_equilibrium_jacobian",
     "epsilon",
     "epsilon_from_wing_loading",
     "epsilon_table",
     "equilibria",
     "equilibrium_at",
+    "fit_polar_field",
     "glide_angle",
     "gliders",
     "load_glider",
+    "manifold_expansion",
     "node_focus_boundary",
+    "polar_expansion",
     "polar_jacobian",
     "polar_rhs",
     "saddle_criterion",
+    "saddle_node_fold",
     "simulate_glide",
     "stability_along_branch",
     "stability_criterion",
     "stable_equilibrium_criterion",
     "tau_delta",
+    "terminal_velocity_manifold",
     "trace_determinant",
 ]
 

@@ -56,19 +56,22 @@ def _inside_seeds(curves, pitch, n, seed):
 
 
 @pytest.mark.parametrize("backward", [False, True])
-def test_end_points_match_dop853_reference(snake, backward):
-    v0 = _inside_seeds(snake, PITCH, 30, seed=1 + backward)
-    trajs = integrate(snake, PITCH, v0, backward=backward)
+@pytest.mark.parametrize("name, pitch_deg", [("airfoil snake", 5.0), ("airfoil squirrel", 0.0)])
+def test_end_points_match_dop853_reference(name, pitch_deg, backward):
+    curves, pitch = gl.load_glider(name).curves, np.deg2rad(pitch_deg)
+    v0 = _inside_seeds(curves, pitch, 30, seed=1 + backward)
+    trajs = integrate(curves, pitch, v0, backward=backward)
     reasons = set()
     for y0, tr in zip(v0, trajs):
-        sol, reason = _reference(snake, PITCH, y0, backward=backward)
+        sol, reason = _reference(curves, pitch, y0, backward=backward)
         assert tr.reason == reason
         reasons.add(reason)
         np.testing.assert_allclose(tr.end, sol.y[:, -1], atol=1e-6, rtol=0)
         assert tr.t[-1] == pytest.approx(sol.t[-1], abs=1e-4)
         assert np.all(np.diff(tr.t) * (-1 if backward else 1) > 0)
-    # the sample exercises more than one way of stopping
-    assert len(reasons) >= 2
+    # the snake's sample exercises more than one way of stopping
+    if name == "airfoil snake":
+        assert len(reasons) >= 2
 
 
 def test_positions_match_reference(snake):
@@ -225,3 +228,38 @@ def test_trajectories_stay_inside_until_their_last_point(snake, gamma_deg, speed
         assert border < 1e-9
     else:
         assert tr.reason == "t_max" and abs(tr.t[-1]) == pytest.approx(15.0)
+
+
+def test_one_end_time_per_trajectory(snake):
+    trajs = integrate(snake, PITCH, [[1.0, -0.1], [1.0, -0.1]], t_max=[1.0, 2.5])
+    assert [t.reason for t in trajs] == ["t_max", "t_max"]
+    assert trajs[0].t[-1] == pytest.approx(1.0, abs=1e-12)
+    assert trajs[1].t[-1] == pytest.approx(2.5, abs=1e-12)
+    # the shared part of the two identical glides agrees with a separate run
+    (alone,) = integrate(snake, PITCH, [[1.0, -0.1]], t_max=1.0)
+    np.testing.assert_allclose(trajs[0].end, alone.end, atol=1e-13)
+    with pytest.raises(ValueError, match="one per initial condition"):
+        integrate(snake, PITCH, [[1.0, -0.1]], t_max=[1.0, 2.0])
+
+
+class _NanAbove:
+    """A coefficient curve that is NaN above alpha = 0.5 rad (a broken fit)."""
+
+    def __init__(self, value):
+        self.value = value
+
+    def __call__(self, alpha, n):
+        a = np.asarray(alpha, dtype=float)
+        return np.where(a > 0.5, np.nan, self.value if n == 0 else 0.0)
+
+    def describe(self):
+        return "test curve"
+
+
+def test_step_size_reason_when_the_equations_break_down():
+    curves = gl.AeroCurves(_NanAbove(0.3), _NanAbove(0.3), (-1.0, 1.0), "broken")
+    # gamma = 20 deg < 0.5 rad, steepening towards the NaN region
+    g = np.deg2rad(20.0)
+    (tr,) = integrate(curves, 0.0, [[0.3 * np.cos(g), -0.3 * np.sin(g)]], t_max=10.0)
+    assert tr.reason == "step_size"
+    assert gl.angle_of_attack(tr.vx[-1], tr.vz[-1], 0.0) == pytest.approx(0.5, abs=1e-6)
