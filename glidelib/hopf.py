@@ -303,9 +303,12 @@ class SupplementComparison:
 
     def __repr__(self) -> str:
         lines = [f"{'term':8s} {'derived':>12s} {'(6.40)':>12s} {'fitted':>12s}"]
+        def fmt(x):  # fitted zeros come out at the 1e-9 level: print them as 0
+            return f"{0.0 if abs(x) < 1e-7 else x:12.6g}"
+
         for t, ours, theirs, fit in self.rows:
             mark = "  <- supplement differs" if t in self.differing_terms() else ""
-            lines.append(f"{t:8s} {ours:12.6g} {theirs:12.6g} {fit:12.6g}{mark}")
+            lines.append(f"{t:8s} {fmt(ours)} {fmt(theirs)} {fmt(fit)}{mark}")
         lines.append(f"{'a':8s} {self.a:12.6g} {self.a_supplement:12.6g} {self.a_fitted:12.6g}")
         lines.append(f"{'d':8s} {self.d:12.6g} {self.d_supplement:12.6g} {self.d_fitted:12.6g}  ((6.30) in the middle)")
         return "\n".join(lines)
