@@ -45,7 +45,7 @@ def polar_field_about_equilibrium():
 
 
 def _at_origin(expr, *wrt):
-    return sp.simplify(sp.diff(expr, *wrt).subs({PSI: 0, R: 0, X: 0, Y: 0}))
+    return sp.cancel(sp.diff(expr, *wrt).subs({PSI: 0, R: 0, X: 0, Y: 0}))
 
 
 @lru_cache(maxsize=None)
@@ -69,7 +69,7 @@ def taylor_coefficients_psi_r():
             for p in range(n + 1):
                 q = n - p
                 d = _at_origin(g[i], *([PSI] * p + [R] * q))
-                out[(i, p, q)] = sp.simplify(d / (sp.factorial(p) * sp.factorial(q)))
+                out[(i, p, q)] = sp.factor(d / (sp.factorial(p) * sp.factorial(q)))
     return out
 
 
@@ -141,8 +141,8 @@ def crossing_speed_expressions():
         rep[sp.diff(cd_f, al, k)] = CD[k]
     rep_0 = {cl_f: CL[0], cd_f: CD[0]}
     dtau = sp.diff(tau, al).subs(rep).subs(rep_0)
-    dtheta = sp.simplify(sp.diff(theta, al).subs(rep).subs(rep_0))
-    return sp.simplify(dtau), dtheta
+    dtheta = sp.factor(sp.cancel(sp.diff(theta, al).subs(rep).subs(rep_0)))
+    return dtau, dtheta
 
 
 @lru_cache(maxsize=None)
