@@ -10,6 +10,11 @@ Prints times and ratios measured in the same run:
    same pitches, integrate backward for 150 time units from just off the
    equilibrium (solve_ivp, DOP853, rtol 1e-10, atol 1e-12, the tolerance the
    collocation is converged to) and read the glide-angle extremes;
+   The kinematic squirrel's cubic splines make the orbits only C^3, so the
+   collocation needs up to 256-512 points at the default resolution (1e-7);
+   a run at resolution 1e-6 is timed as well. For every branch the largest
+   return error of its orbits (integrated over one period at rtol 1e-12) is
+   printed: the accuracy actually achieved;
 2. the bifurcation diagram of one glider (target < 0.1 s), against a plain
    pitch-by-pitch root search (``glidelib.equilibria`` at 500 pitches).
 
@@ -30,7 +35,7 @@ import numpy as np  # noqa: E402
 
 import glidelib as gl  # noqa: E402
 from glidelib.bifurcation import bifurcation_diagram  # noqa: E402
-from glidelib.cycles import backward_integration_cycle, limit_cycle_branch  # noqa: E402
+from glidelib.cycles import backward_integration_cycle, limit_cycle_branch, monodromy  # noqa: E402
 from glidelib.hopf import hopf_analysis  # noqa: E402
 
 
@@ -43,11 +48,23 @@ def best_of(func, repeat=3):
     return best, out
 
 
-def bench_branch(name, curves, n_cycles=60, **kwargs):
+def return_error(curves, branch):
+    """Largest |x(T) - x(0)| over the branch's orbits, integrated with solve_ivp at rtol 1e-12 (accuracy check)."""
+    return max(monodromy(curves, c, rtol=1e-12, atol=1e-13)[0] for c in branch.cycles)
+
+
+def bench_branch(name, curves, n_cycles=60, variants=(), **kwargs):
     diagram = bifurcation_diagram(curves)
     hop = hopf_analysis(curves, diagram.hopfs[0])  # SymPy set-up happens here, outside the timing
     t_branch, branch = best_of(lambda: limit_cycle_branch(curves, hop, max_cycles=n_cycles, **kwargs))
     print(f"[{name}] {branch!r}")
+    print(f"[{name}] BVP orbits: largest return error over one period {return_error(curves, branch):.1e}")
+    variant_times = []
+    for label, extra in variants:
+        t_v, br_v = best_of(lambda: limit_cycle_branch(curves, hop, max_cycles=n_cycles, **kwargs, **extra))
+        variant_times.append((label, t_v))
+        print(f"[{name}] variant {label}: {len(br_v)} orbits in {t_v:.3f} s, largest return error "
+              f"{return_error(curves, br_v):.1e}")
     t0 = time.perf_counter()
     worst = 0.0
     for cyc in branch.cycles:
@@ -59,6 +76,8 @@ def bench_branch(name, curves, n_cycles=60, **kwargs):
     print(f"[{name}] continuation: {n} orbits in {t_branch:.3f} s ({1e3 * t_branch / n:.2f} ms per orbit)")
     print(f"[{name}] brute force (150 time units backward per pitch): {t_brute:.2f} s")
     print(f"[{name}] ratio brute force / continuation: {t_brute / t_branch:.0f}x")
+    for label, t_v in variant_times:
+        print(f"[{name}] ratio brute force / continuation ({label}): {t_brute / t_v:.0f}x")
     print(f"[{name}] largest glide-angle amplitude difference brute force - BVP: {np.rad2deg(worst):.3g} deg")
 
 
@@ -77,7 +96,8 @@ def main():
                                           label="polynomial, subcritical Hopf")
     bench_branch("polynomial", poly)
     if "kinematic squirrel" in gl.gliders():
-        bench_branch("kinematic squirrel", gl.load_glider("kinematic squirrel").curves)
+        bench_branch("kinematic squirrel", gl.load_glider("kinematic squirrel").curves,
+                     variants=[("resolution 1e-6", {"resolution": 1e-6})])
     bench_diagram("airfoil snake")
     bench_diagram("sugar glider")
 

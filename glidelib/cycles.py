@@ -464,8 +464,8 @@ def limit_cycle_branch(
         the spectrum falls off exponentially and 64 points give errors near
         1e-14; cubic splines have jumps in the third derivative at their
         knots, the spectrum then decays only algebraically (about N^-5), and
-        1e-7 leaves errors below about 1e-9 in glide angle and period
-        (checked against :func:`monodromy` in the tests).
+        1e-7 leaves return errors of order 1e-8 over one period (checked
+        against :func:`monodromy` in the tests and the benchmark).
 
     Returns
     -------

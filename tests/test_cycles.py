@@ -149,3 +149,16 @@ def test_brute_force_run_that_leaves_the_data_says_so():
     run = backward_integration_cycle(curves, pitch, (eq.gamma + 1e-3, eq.v), duration=400.0, backward=False)
     assert 0 < run.left_data_at < 400 and np.isnan(run.gamma_amplitude)
     assert "left the data range" in repr(run)
+
+
+def test_spline_curves_kinematic_squirrel_cycles_are_accurate():
+    """Cubic splines have C''' jumps at knots; the collocation refines until the orbits are accurate."""
+    curves = gl.load_glider("kinematic squirrel").curves
+    hp = bifurcation_diagram(curves).hopfs[0]
+    br = limit_cycle_branch(curves, hp, max_cycles=40)
+    assert len(br) == 40 and not br.stable.any()  # subcritical: unstable cycles (supplement 6.2)
+    assert np.all(br.pitch > hp.pitch)
+    for cyc in br.cycles[::13]:
+        err, mult = monodromy(curves, cyc)
+        assert err < 1e-7
+        np.testing.assert_allclose(np.sort(np.abs(mult)), np.sort(np.abs(cyc.floquet_multipliers)), rtol=1e-5)
