@@ -150,7 +150,7 @@ class LimitCycle:
     stable : bool
         True if the non-trivial multiplier lies inside the unit circle.
     residual : float
-        Largest collocation residual |dx/dt - f| at the solution.
+        Largest collocation residual, max abs(dx/dt - f), at the solution.
     """
 
     pitch: float
@@ -595,7 +595,7 @@ class NormalFormCheck:
     amplitude_ratio : float
         Computed / predicted glide-angle amplitude for the cycle closest to theta-bar.
     exponent : float
-        Fitted exponent p of amplitude ~ |theta - theta-bar|^p over the nearest cycles (1/2 expected).
+        Fitted exponent p of amplitude ~ abs(theta - theta-bar)**p over the nearest cycles (1/2 expected).
     side_predicted, side_found : int
         +1 if cycles exist above theta-bar, -1 below: from -d/a, and from the computed branch.
     stable_predicted, stable_found : bool
@@ -657,7 +657,7 @@ def monodromy(curves: AeroCurves, cycle: LimitCycle, rtol: float = 1e-11, atol: 
     Returns
     -------
     (float, ndarray)
-        The return error |x(T) - x(0)| and the eigenvalues of the monodromy matrix.
+        The return error, the norm of x(T) - x(0), and the eigenvalues of the monodromy matrix.
     """
     pitch = cycle.pitch
 

@@ -131,7 +131,7 @@ class HopfAnalysis:
         return np.sqrt(np.where(s >= 0, s, np.nan))
 
     def gamma_amplitude(self, pitch):
-        """Predicted glide-angle amplitude rho_gamma = 2 |C_L| rho (6.43): half of gamma_max - gamma_min."""
+        """Predicted glide-angle amplitude rho_gamma = 2 abs(C_L) rho (6.43): half of gamma_max - gamma_min."""
         return abs(self.basis[0, 0]) * self.radius(pitch)
 
     def predicted_orbit(self, pitch, n: int = 64):

@@ -124,7 +124,7 @@ def plot_cycle_orbit(cycle, ax=None, *, coords="cartesian", color="black", **kwa
 
 
 def plot_amplitude_scaling(branch, ax=None, *, color="black"):
-    """Log-log glide-angle amplitude against |theta - theta-bar|, with the normal-form line (6.43)."""
+    """Log-log glide-angle amplitude against abs(theta - theta-bar), with the normal-form line (6.43)."""
     ax = new_axes(ax)
     hop = branch.hopf
     dist = np.abs(branch.pitch - hop.pitch)
