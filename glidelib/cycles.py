@@ -519,7 +519,7 @@ def limit_cycle_branch(
         cyc = col.cycle(xn)
         a_lo, a_hi = cyc.alpha_extremes()
         if a_lo < lo or a_hi > hi:
-            # home in on the edge of the data before stopping
+            # home in on the edge of the data before stopping (8 halvings of the step in all)
             if shrink < 8:
                 ds *= 0.5
                 shrink += 1
@@ -530,7 +530,7 @@ def limit_cycle_branch(
                       f"orbit reaches alpha {np.rad2deg(a_edge):.3f} deg, past the {edge} end of the data "
                       f"({np.rad2deg(lo if edge == 'lower' else hi):.3f} deg)")
             break
-        shrink = 0
+        # (the count of halvings at the edge is not reset: at most 8 in all, so the approach ends)
         if not prange[0] <= cyc.pitch <= prange[1]:
             reason = f"left the pitch range at pitch {cyc.pitch_deg:.4f} deg"
             break
