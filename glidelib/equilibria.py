@@ -225,10 +225,20 @@ def _sorted_eigenvalues(j):
     return ev
 
 
-def equilibrium_at(curves: AeroCurves, alpha: float) -> Equilibrium:
-    """The :class:`Equilibrium` whose angle of attack is ``alpha`` (its pitch follows)."""
+def equilibrium_at(curves: AeroCurves, alpha: float, pitch: float | None = None) -> Equilibrium:
+    """The :class:`Equilibrium` whose angle of attack is ``alpha`` (its pitch follows).
+
+    If ``pitch`` is given (``alpha`` then being a root found for that pitch),
+    the record keeps it exactly and sets gamma = alpha - pitch, so that
+    alpha = gamma + pitch holds to the last bit.
+    """
     alpha = float(alpha)
-    pitch, gamma, v = (float(x) for x in equilibrium_state(curves, alpha))
+    own_pitch, gamma, v = (float(x) for x in equilibrium_state(curves, alpha))
+    if pitch is None:
+        pitch = own_pitch
+    else:
+        pitch = float(pitch)
+        gamma = alpha - pitch
     j = equilibrium_jacobian(curves, alpha)
     tr, det = np.trace(j), np.linalg.det(j)
     return Equilibrium(
@@ -306,7 +316,7 @@ def equilibria(
         # exists and points against weight, i.e. gamma* = atan2(C_D, C_L) = alpha - pitch
         mismatch = np.angle(np.exp(1j * (a - pitch - np.arctan2(cd, cl))))
         if np.hypot(cl, cd) > 1e-12 and abs(mismatch) < 1e-8:
-            out.append(equilibrium_at(curves, a))
+            out.append(equilibrium_at(curves, a, pitch))
     if require and not out:
         lo_d, hi_d = curves.alpha_range_deg
         raise NoEquilibriumError(
