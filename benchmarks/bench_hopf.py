@@ -11,10 +11,13 @@ Prints times and ratios measured in the same run:
    equilibrium (solve_ivp, DOP853, rtol 1e-10, atol 1e-12, the tolerance the
    collocation is converged to) and read the glide-angle extremes;
    The kinematic squirrel's cubic splines make the orbits only C^3, so the
-   collocation needs up to 256-512 points at the default resolution (1e-7);
-   a run at resolution 1e-6 is timed as well. For every branch the largest
-   return error of its orbits (integrated over one period at rtol 1e-12) is
-   printed: the accuracy actually achieved;
+   collocation needs up to 256-384 points at the default resolution (1e-7);
+   Newton's dense systems are then solved by GMRES preconditioned with the
+   LU factors of an earlier Jacobian (a handful of factorisations per
+   branch), and the number of points is raised in steps of 3/2 and 4/3, not
+   doubled. A run at resolution 1e-6 is timed as well. For every branch the
+   largest return error of its orbits (integrated over one period at
+   rtol 1e-12) is printed: the accuracy actually achieved;
 2. the bifurcation diagram of one glider (target < 0.1 s), against a plain
    pitch-by-pitch root search (``glidelib.equilibria`` at 500 pitches).
 
@@ -58,7 +61,8 @@ def bench_branch(name, curves, n_cycles=60, variants=(), **kwargs):
     hop = hopf_analysis(curves, diagram.hopfs[0])  # SymPy set-up happens here, outside the timing
     t_branch, branch = best_of(lambda: limit_cycle_branch(curves, hop, max_cycles=n_cycles, **kwargs))
     print(f"[{name}] {branch!r}")
-    print(f"[{name}] BVP orbits: largest return error over one period {return_error(curves, branch):.1e}")
+    err = return_error(curves, branch)
+    print(f"[{name}] BVP orbits: largest return error over one period {err:.1e}")
     variant_times = []
     for label, extra in variants:
         t_v, br_v = best_of(lambda: limit_cycle_branch(curves, hop, max_cycles=n_cycles, **kwargs, **extra))
@@ -79,6 +83,7 @@ def bench_branch(name, curves, n_cycles=60, variants=(), **kwargs):
     for label, t_v in variant_times:
         print(f"[{name}] ratio brute force / continuation ({label}): {t_brute / t_v:.0f}x")
     print(f"[{name}] largest glide-angle amplitude difference brute force - BVP: {np.rad2deg(worst):.3g} deg")
+    return t_brute / t_branch, err, n
 
 
 def bench_diagram(name):
@@ -94,12 +99,17 @@ def bench_diagram(name):
 def main():
     poly = gl.AeroCurves.from_polynomials([1.0, -0.9, -2.0], [0.3, 0.5, 1.0], alpha0=0.5, alpha_range=(0.1, 0.9),
                                           label="polynomial, subcritical Hopf")
-    bench_branch("polynomial", poly)
+    summary = [("polynomial", *bench_branch("polynomial", poly))]
     if "kinematic squirrel" in gl.gliders():
-        bench_branch("kinematic squirrel", gl.load_glider("kinematic squirrel").curves,
-                     variants=[("resolution 1e-6", {"resolution": 1e-6})])
+        summary.append(("kinematic squirrel", *bench_branch(
+            "kinematic squirrel", gl.load_glider("kinematic squirrel").curves,
+            variants=[("resolution 1e-6", {"resolution": 1e-6})])))
     bench_diagram("airfoil snake")
     bench_diagram("sugar glider")
+    print("summary (default settings; target: branch at least 100x faster than the brute force):")
+    for name, ratio, err, n in summary:
+        print(f"  {name}: {n} orbits, {ratio:.0f}x ({'meets' if ratio >= 100 else 'MISSES'} the target), "
+              f"largest return error {err:.1e}")
 
 
 if __name__ == "__main__":

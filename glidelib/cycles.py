@@ -21,6 +21,12 @@ angle-of-attack range, shrinks back to a Hopf point, its period grows
 without bound, or the requested number of cycles is reached; the reason is
 recorded.
 
+Newton's linear systems are dense, (2N + 2) square. Rather than factoring a
+new Jacobian at every step (O(N^3), which dominates for the 256-512 points a
+spline glider needs), the LU factors of an earlier one precondition GMRES
+with the exact Jacobian-vector product (O(N^2)); the factors are renewed only
+when GMRES converges slowly, a few times per branch.
+
 For a planar flow the Floquet multipliers are exactly
 :math:`\mu_1 = 1` and :math:`\mu_2 = \exp\int_0^T \operatorname{tr} J\,dt`
 (Liouville's formula); :func:`monodromy` checks this against the variational
@@ -34,7 +40,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from scipy.integrate import solve_ivp
-from scipy.linalg import LinAlgWarning, lu_factor, lu_solve
+from scipy.linalg import LinAlgWarning, lu_factor, lu_solve, solve_triangular
 
 from .bifurcation import HopfPoint
 from .curves import AeroCurves
@@ -264,6 +270,9 @@ class _Collocation:
         self.curves = curves
         self.n = n
         self.d = _diff_matrix(n)
+        self.lu = None  # LU factors of the last Jacobian factored (reused by _solve)
+        self.factorisations = 0
+        self._last_parts = None
 
     def unpack(self, x):
         n = self.n
@@ -271,6 +280,11 @@ class _Collocation:
 
     def residual_jacobian(self, x, ref_dot):
         """Residual (2n + 1) and Jacobian (2n + 1, 2n + 2) of collocation plus phase condition."""
+        parts = self._linearisation(x, ref_dot)
+        return parts["res"], self._dense_jacobian(parts)[:-1]
+
+    def _linearisation(self, x, ref_dot, extra_row=None):
+        """Residual and the pieces of the Jacobian at ``x`` (the dense matrix is only built when factored)."""
         n = self.n
         gamma, v, period, pitch = self.unpack(x)
         f, jac, dp = _field(self.curves, pitch, gamma, v)
@@ -279,7 +293,14 @@ class _Collocation:
         res[:n] = self.d @ gamma - s * f[0]
         res[n : 2 * n] = self.d @ v - s * f[1]
         res[2 * n] = (gamma @ ref_dot[0] + v @ ref_dot[1]) / n
-        j = np.zeros((2 * n + 1, 2 * n + 2))
+        return {"res": res, "f": f, "jac": jac, "dp": dp, "s": s, "ref_dot": ref_dot,
+                "row": np.zeros(2 * n + 2) if extra_row is None else extra_row}
+
+    def _dense_jacobian(self, parts):
+        """The square Jacobian (2n + 2, 2n + 2): collocation, phase condition and the extra row."""
+        n = self.n
+        s, jac, f, dp, ref_dot = parts["s"], parts["jac"], parts["f"], parts["dp"], parts["ref_dot"]
+        j = np.zeros((2 * n + 2, 2 * n + 2))
         idx = np.arange(n)
         j[:n, :n] = self.d
         j[n : 2 * n, n : 2 * n] = self.d
@@ -293,7 +314,95 @@ class _Collocation:
         j[n : 2 * n, 2 * n + 1] = -s * dp[1]
         j[2 * n, :n] = ref_dot[0] / n
         j[2 * n, n : 2 * n] = ref_dot[1] / n
-        return res, j
+        j[2 * n + 1] = parts["row"]
+        return j
+
+    def _apply(self, parts, u):
+        """The square Jacobian times the vector ``u`` without forming it: O(n^2) (one dense D product)."""
+        n = self.n
+        s, jac, f, dp, ref_dot = parts["s"], parts["jac"], parts["f"], parts["dp"], parts["ref_dot"]
+        ug, uv, ut, up = u[:n], u[n : 2 * n], u[2 * n], u[2 * n + 1]
+        out = np.empty_like(u)
+        du = self.d @ np.stack([ug, uv], axis=1)
+        out[:n] = du[:, 0] - s * (jac[:, 0, 0] * ug + jac[:, 0, 1] * uv + dp[0] * up) - f[0] * (ut / (2 * np.pi))
+        out[n : 2 * n] = du[:, 1] - s * (jac[:, 1, 0] * ug + jac[:, 1, 1] * uv + dp[1] * up) - f[1] * (ut / (2 * np.pi))
+        out[2 * n] = (ref_dot[0] @ ug + ref_dot[1] @ uv) / n
+        out[2 * n + 1] = parts["row"] @ u
+        return out
+
+    def _gmres(self, parts, rhs, tol, max_k):
+        """GMRES for J u = rhs, right-preconditioned by the stored LU factors; None if not converged."""
+        u0 = lu_solve(self.lu, rhs, check_finite=False)
+        r0 = rhs - self._apply(parts, u0)
+        beta = np.linalg.norm(r0)
+        if not np.isfinite(beta):
+            return None
+        if beta <= tol:
+            return u0
+        basis = np.empty((max_k + 1, rhs.size))
+        precond = np.empty((max_k, rhs.size))
+        hess = np.zeros((max_k + 1, max_k))
+        cs, sn = np.zeros(max_k), np.zeros(max_k)
+        g = np.zeros(max_k + 1)  # the rotated right-hand side beta e1: |g[k+1]| is the residual norm
+        g[0] = beta
+        basis[0] = r0 / beta
+        for k in range(max_k):
+            precond[k] = lu_solve(self.lu, basis[k], check_finite=False)
+            w = self._apply(parts, precond[k])
+            for _ in range(2):  # classical Gram-Schmidt, twice
+                h = basis[: k + 1] @ w
+                w -= h @ basis[: k + 1]
+                hess[: k + 1, k] += h
+            norm_w = np.linalg.norm(w)
+            for i in range(k):  # apply the earlier Givens rotations to the new column
+                hess[i, k], hess[i + 1, k] = (cs[i] * hess[i, k] + sn[i] * hess[i + 1, k],
+                                              -sn[i] * hess[i, k] + cs[i] * hess[i + 1, k])
+            r = np.hypot(hess[k, k], norm_w)
+            if r == 0 or not np.isfinite(r):
+                return None
+            cs[k], sn[k] = hess[k, k] / r, norm_w / r
+            hess[k, k] = r
+            g[k + 1] = -sn[k] * g[k]
+            g[k] *= cs[k]
+            if abs(g[k + 1]) <= tol or norm_w <= 1e-14 * beta:
+                y = solve_triangular(hess[: k + 1, : k + 1], g[: k + 1], check_finite=False)
+                return u0 + y @ precond[: k + 1]
+            basis[k + 1] = w / norm_w
+        return None
+
+    def _solve(self, parts, rhs, rtol=1e-7, max_k=20):
+        """Solve J u = rhs for the Jacobian described by ``parts``.
+
+        The LU factors of the last Jacobian that was factored are reused as a
+        preconditioner of GMRES with the exact Jacobian-vector product
+        (:meth:`_apply`, O(n^2)); while the Jacobian changes little
+        (successive Newton iterates and successive orbits of a branch) it
+        converges in a few iterations to a residual ``rtol`` times that of
+        ``rhs``, so Newton's method converges as with exact steps. Only when
+        GMRES needs more than ``max_k`` iterations is the Jacobian formed and
+        factored again (O(n^3), the expensive part for 256-512 points).
+        Returns None if the Jacobian is singular.
+        """
+        if self.lu is not None:
+            u = self._gmres(parts, rhs, rtol * np.linalg.norm(rhs), max_k)
+            if u is not None:
+                return u
+        try:
+            with warnings.catch_warnings():
+                warnings.simplefilter("error", LinAlgWarning)
+                self.lu = lu_factor(self._dense_jacobian(parts), check_finite=False)
+        except (LinAlgWarning, ValueError, np.linalg.LinAlgError):
+            self.lu = None
+            return None
+        self.factorisations += 1
+        return lu_solve(self.lu, rhs, check_finite=False)
+
+    @property
+    def last_tangent(self):
+        """Null vector of the collocation Jacobian at Newton's last linearisation, normalised by its extra row."""
+        rhs = np.zeros(2 * self.n + 2)
+        rhs[-1] = 1.0
+        return self._solve(self._last_parts, rhs, rtol=1e-5)
 
     def ref_derivative(self, x):
         gamma, v, _, _ = self.unpack(x)
@@ -304,27 +413,22 @@ class _Collocation:
 
         ``extra_row @ x = extra_rhs``: fixes the pitch (natural parameter) or
         the pseudo-arclength. Stops when the correction, or the next one
-        predicted from quadratic convergence, is below ``tol``. The LU factors
-        of the last Jacobian also give the branch tangent (kept in
-        ``self.last_tangent``: the null vector of the collocation Jacobian,
-        normalised by ``extra_row``), so no extra solve is needed for it.
+        predicted from quadratic convergence, is below ``tol``. Each Newton
+        step is solved to a relative residual 1e-7 by :meth:`_solve`, which reuses
+        the LU factors of an earlier Jacobian where it can. The branch
+        tangent at Newton's last linearisation (``self.last_tangent``: the
+        null vector of the collocation Jacobian, normalised by ``extra_row``)
+        comes from the same factors.
         """
         x = x0.copy()
-        rhs_t = np.zeros(2 * self.n + 2)
-        rhs_t[-1] = 1.0
         previous = None
         for it in range(1, max_iter + 1):
-            res, j = self.residual_jacobian(x, ref_dot)
-            full_res = np.append(res, extra_row @ x - extra_rhs)
-            full_j = np.vstack([j, extra_row])
-            try:
-                with warnings.catch_warnings():
-                    warnings.simplefilter("error", LinAlgWarning)
-                    lu = lu_factor(full_j, check_finite=False)
-            except (LinAlgWarning, ValueError, np.linalg.LinAlgError):
+            parts = self._linearisation(x, ref_dot, extra_row)
+            full_res = np.append(parts["res"], extra_row @ x - extra_rhs)
+            dx = self._solve(parts, -full_res)
+            if dx is None:
                 return x, False, it
-            dx = lu_solve(lu, -full_res, check_finite=False)
-            self.last_tangent = lu_solve(lu, rhs_t, check_finite=False)
+            self._last_parts = parts
             x = x + dx
             if not np.all(np.isfinite(x)) or np.any(x[self.n : 2 * self.n] <= 0):
                 return x, False, it
@@ -333,7 +437,7 @@ class _Collocation:
             if size < scale or (previous is not None and size < 1e-3 * previous and size**2 / previous < scale):
                 return x, True, it
             previous = size
-        res, _ = self.residual_jacobian(x, ref_dot)
+        res = self._linearisation(x, ref_dot)["res"]
         return x, bool(np.max(np.abs(res)) < 1e-9), max_iter
 
     @staticmethod
@@ -451,8 +555,9 @@ def limit_cycle_branch(
     max_pitch_step : float
         Largest pitch change between successive orbits (rad).
     n, n_max : int
-        Collocation points at the start, and the most allowed (doubled
-        automatically when the orbit's Fourier spectrum is not resolved).
+        Collocation points at the start, and the most allowed (raised
+        automatically, in steps of 3/2 and 4/3 through 64, 96, 128, 192, 256,
+        384, 512, ..., when the orbit's Fourier spectrum is not resolved).
     pitch_range : (float, float), optional
         Stop when the pitch leaves this window (rad).
     period_limit : float
@@ -544,11 +649,11 @@ def limit_cycle_branch(
             break
         tail = _spectral_tail(np.array([cyc.gamma, cyc.v]))
         if tail > resolution:
-            if 2 * col.n > n_max:
+            n2 = _next_size(col.n)
+            if n2 > n_max:
                 reason = (f"the orbit at pitch {cyc.pitch_deg:.4f} deg needs more than {n_max} collocation points "
                           "(it is developing sharp corners, e.g. near a homoclinic orbit)")
                 break
-            n2 = 2 * col.n
             x = _refine(x, col.n, n2)
             tangent = _refine(tangent, col.n, n2)
             col = _Collocation(curves, n2)
@@ -557,7 +662,10 @@ def limit_cycle_branch(
             continue
         cycles.append(cyc)
         # the tangent from the LU factors of Newton's last Jacobian (its last row is weights * tangent)
-        x, tangent = xn, col.oriented(col.last_tangent, weights * tangent)
+        new_tangent = col.last_tangent
+        if new_tangent is None:
+            new_tangent = col.tangent(xn, col.ref_derivative(xn), weights * tangent)
+        x, tangent = xn, col.oriented(new_tangent, weights * tangent)
         if iters <= 3:
             ds = min(ds * 1.4, max_step)
         elif iters > 6:
@@ -577,6 +685,16 @@ def _direction(n: int, side: int) -> np.ndarray:
     d = np.zeros(2 * n + 2)
     d[-1] = float(side)
     return d
+
+
+def _next_size(n: int) -> int:
+    """The next number of collocation points: the smallest 2^k or 3 * 2^k above n (steps of 1.5 and 4/3).
+
+    Finer steps than doubling: a spline glider's orbit then gets, e.g., 384
+    points rather than 512 when 256 are not enough.
+    """
+    k = max(int(n).bit_length() - 2, 1)
+    return min(m for m in (2**k, 3 * 2 ** (k - 1), 2 ** (k + 1), 3 * 2**k, 2 ** (k + 2)) if m > n)
 
 
 def _refine(x: np.ndarray, n: int, n2: int) -> np.ndarray:

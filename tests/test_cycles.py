@@ -162,3 +162,53 @@ def test_spline_curves_kinematic_squirrel_cycles_are_accurate():
         err, mult = monodromy(curves, cyc)
         assert err < 1e-7
         np.testing.assert_allclose(np.sort(np.abs(mult)), np.sort(np.abs(cyc.floquet_multipliers)), rtol=1e-5)
+
+
+@lru_cache(maxsize=None)
+def squirrel_default_branch():
+    curves = gl.load_glider("kinematic squirrel").curves
+    return curves, limit_cycle_branch(curves, bifurcation_diagram(curves).hopfs[0])
+
+
+def test_kinematic_squirrel_default_branch_every_orbit_returns_to_5e_8():
+    """Accuracy of the default settings (resolution 1e-7) on spline curves: every orbit, not a sample.
+
+    Each orbit is integrated over one period from its first collocation point
+    (DOP853, rtol 1e-12) and must come back to within 5e-8 (the measured
+    worst case is about 2e-8); its multiplier must match the variational equations.
+    """
+    curves, br = squirrel_default_branch()
+    assert len(br) == 60 and not br.stable.any()
+    assert max(c.gamma.size for c in br.cycles) > 128  # the spline orbits do need the refinement
+    errors = []
+    for cyc in br.cycles:
+        err, mult = monodromy(curves, cyc, rtol=1e-12, atol=1e-13)
+        errors.append(err)
+        assert mult[np.argmax(np.abs(mult))] == pytest.approx(cyc.floquet_multipliers[1], rel=1e-5)
+        assert cyc.residual < 1e-10
+    assert max(errors) < 5e-8
+
+
+def test_preconditioned_solve_matches_direct_solve():
+    """GMRES with the LU factors of an earlier Jacobian solves the current system as a fresh LU would."""
+    from glidelib.cycles import _Collocation
+
+    curves, br = squirrel_default_branch()
+    a, b = br.cycles[40], br.cycles[45]
+    n = a.gamma.size
+    assert b.gamma.size == n
+    col = _Collocation(curves, n)
+    row = np.zeros(2 * n + 2)
+    row[-1] = 1.0
+    xa = np.concatenate([a.gamma, a.v, [a.period, a.pitch]])
+    xb = np.concatenate([b.gamma, b.v, [b.period, b.pitch]])
+    parts_a = col._linearisation(xa, col.ref_derivative(xa), row)
+    rhs = np.random.default_rng(3).standard_normal(2 * n + 2)
+    col._solve(parts_a, rhs)  # factors the Jacobian at orbit 40
+    assert col.factorisations == 1
+    parts_b = col._linearisation(xb, col.ref_derivative(xb), row)
+    u = col._solve(parts_b, rhs)
+    assert col.factorisations == 1  # five orbits on, the old factors still serve as preconditioner
+    jb = col._dense_jacobian(parts_b)
+    np.testing.assert_allclose(jb @ u, rhs, atol=1e-7 * np.linalg.norm(rhs))
+    np.testing.assert_allclose(u, np.linalg.solve(jb, rhs), rtol=0, atol=1e-6 * np.max(np.abs(u)))
