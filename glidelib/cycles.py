@@ -25,7 +25,8 @@ Newton's linear systems are dense, (2N + 2) square. Rather than factoring a
 new Jacobian at every step (O(N^3), which dominates for the 256-512 points a
 spline glider needs), the LU factors of an earlier one precondition GMRES
 with the exact Jacobian-vector product (O(N^2)); the factors are renewed only
-when GMRES converges slowly, a few times per branch.
+when GMRES converges slowly, a few times per branch (from 128 points on;
+below that a fresh factorisation is the cheaper).
 
 For a planar flow the Floquet multipliers are exactly
 :math:`\mu_1 = 1` and :math:`\mu_2 = \exp\int_0^T \operatorname{tr} J\,dt`
@@ -271,6 +272,9 @@ class _Collocation:
         self.n = n
         self.d = _diff_matrix(n)
         self.lu = None  # LU factors of the last Jacobian factored (reused by _solve)
+        self._lu_parts = None  # the linearisation they belong to
+        # below 128 points a fresh LU costs less than the GMRES iterations that would avoid it
+        self.reuse_from = 128
         self.factorisations = 0
         self._last_parts = None
 
@@ -380,10 +384,13 @@ class _Collocation:
         converges in a few iterations to a residual ``rtol`` times that of
         ``rhs``, so Newton's method converges as with exact steps. Only when
         GMRES needs more than ``max_k`` iterations is the Jacobian formed and
-        factored again (O(n^3), the expensive part for 256-512 points).
+        factored again (O(n^3), the expensive part for 256-512 points). Below
+        ``self.reuse_from`` points every Jacobian is factored (cheaper there).
         Returns None if the Jacobian is singular.
         """
-        if self.lu is not None:
+        if self.lu is not None and parts is self._lu_parts:
+            return lu_solve(self.lu, rhs, check_finite=False)
+        if self.lu is not None and self.n >= self.reuse_from:
             u = self._gmres(parts, rhs, rtol * np.linalg.norm(rhs), max_k)
             if u is not None:
                 return u
@@ -392,8 +399,9 @@ class _Collocation:
                 warnings.simplefilter("error", LinAlgWarning)
                 self.lu = lu_factor(self._dense_jacobian(parts), check_finite=False)
         except (LinAlgWarning, ValueError, np.linalg.LinAlgError):
-            self.lu = None
+            self.lu = self._lu_parts = None
             return None
+        self._lu_parts = parts
         self.factorisations += 1
         return lu_solve(self.lu, rhs, check_finite=False)
 
