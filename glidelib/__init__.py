@@ -5,30 +5,25 @@ supplementary information of Yeaton, Socha & Ross (2017), "Global dynamics
 of non-equilibrium gliding in animals", Bioinspir. Biomim. 12: 026013.
 
 Angles are in radians and velocities are the rescaled (hat) quantities
-unless a name says otherwise.
+unless a name says otherwise. The layers, from the bottom up:
+
+* data and curves: :mod:`glidelib.data`, :class:`AeroCurves`, :func:`load_glider`;
+* the model: :mod:`glidelib.model`, :func:`equilibria`, :mod:`glidelib.scaling`;
+* dynamics: :func:`integrate`, :func:`polar_diagram`, :func:`bifurcation_diagram`,
+  :func:`hopf_analysis`, :func:`limit_cycle_branch`, :func:`manifold_expansion`,
+  :func:`terminal_velocity_manifold`;
+* the supplement's sections: :mod:`glidelib.stability`, :mod:`glidelib.constant`,
+  :mod:`glidelib.kinematics`, :mod:`glidelib.expansion`;
+* presentation: :mod:`glidelib.plotting`, :mod:`glidelib.widgets` (loaded on
+  first use, so that ``import glidelib`` does not import matplotlib's pyplot).
 """
 
-from .bifurcation import BifurcationDiagram, EquilibriumBranch, FoldPoint, HopfPoint, bifurcation_diagram
+# data, curves and the catalogue
+from .errors import DataFileError, GlidelibError, NoEquilibriumError, OutOfRangeError, UnknownGliderError
 from .curves import AeroCurves
-from .cycles import LimitCycle, LimitCycleBranch, limit_cycle_branch, periodic_orbit
-from .equilibria import Equilibrium, classify, equilibria, equilibrium_at, tau_delta, trace_determinant
-from .errors import (
-    DataFileError,
-    GlidelibError,
-    NoEquilibriumError,
-    OutOfRangeError,
-    UnknownGliderError,
-)
-from .hopf import HopfAnalysis, hopf_analysis
 from .gliders import Glider, gliders, load_glider
-from .expansion import PolarExpansion, compare_with_supplement, fit_polar_field, polar_expansion
-from .manifolds import (
-    ManifoldExpansion,
-    TerminalVelocityManifold,
-    manifold_expansion,
-    saddle_node_fold,
-    terminal_velocity_manifold,
-)
+
+# the model and its equilibria
 from .model import (
     acceleration_magnitude,
     angle_of_attack,
@@ -38,7 +33,10 @@ from .model import (
     polar_jacobian,
     polar_rhs,
 )
+from .equilibria import Equilibrium, classify, equilibria, equilibrium_at, tau_delta, trace_determinant
 from .scaling import GlideScales, epsilon, epsilon_from_wing_loading
+
+# §1-§3: stability criteria, scaling table, constant coefficients
 from . import constant, fit_report, scaling_table, stability
 from .constant import node_focus_boundary, simulate_glide
 from .scaling_table import epsilon_table
@@ -50,7 +48,9 @@ from .stability import (
     stability_criterion,
     stable_equilibrium_criterion,
 )
-from . import kinematics  # registers the "kinematic squirrel" glider
+
+# §4: kinematic curves (importing the module registers the "kinematic squirrel")
+from . import kinematics
 from .kinematics import (
     BinnedCoefficients,
     KinematicCurves,
@@ -63,88 +63,58 @@ from .kinematics import (
     select_trials,
 )
 
+# §5: batch trajectories and velocity polar diagrams
+from .integrate import Trajectory, integrate  # the function hides the module name
+from .polar import GlideHistory, PolarDiagram, Separatrix, glide_history, polar_diagram
+
+# §6: bifurcations, Hopf analysis, limit cycles, expansions and manifolds
+from .bifurcation import BifurcationDiagram, EquilibriumBranch, FoldPoint, HopfPoint, bifurcation_diagram
+from .hopf import HopfAnalysis, hopf_analysis
+from .cycles import LimitCycle, LimitCycleBranch, limit_cycle_branch, periodic_orbit
+from .expansion import PolarExpansion, compare_with_supplement, fit_polar_field, polar_expansion
+from .manifolds import ManifoldExpansion, TerminalVelocityManifold, manifold_expansion, saddle_node_fold, terminal_velocity_manifold
+
 __version__ = "0.1.0"
 
-__all__ = [
-    "BifurcationDiagram",
-    "EquilibriumBranch",
-    "FoldPoint",
-    "HopfAnalysis",
-    "HopfPoint",
-    "LimitCycle",
-    "LimitCycleBranch",
-    "bifurcation_diagram",
-    "hopf_analysis",
-    "limit_cycle_branch",
-    "periodic_orbit",
-    "AeroCurves",
-    "BinnedCoefficients",
-    "KinematicCurves",
-    "SquirrelTrial",
-    "bin_coefficients",
-    "bootstrap_curves",
-    "kinematic_curves",
-    "kinematics",
-    "load_squirrel_trials",
-    "moving_window_derivative",
-    "select_trials",
-    "DataFileError",
-    "Equilibrium",
-    "GlideScales",
-    "Glider",
-    "ManifoldExpansion",
-    "PolarExpansion",
-    "TerminalVelocityManifold",
-    "GlidelibError",
-    "NoEquilibriumError",
-    "OutOfRangeError",
-    "UnknownGliderError",
-    "acceleration_magnitude",
-    "angle_of_attack",
-    "cartesian_jacobian",
-    "cartesian_rhs",
-    "check_criteria",
-    "classify",
-    "compare_with_supplement",
-    "derive_equilibrium_jacobian",
-    "epsilon",
-    "epsilon_from_wing_loading",
-    "epsilon_table",
-    "equilibria",
-    "equilibrium_at",
-    "fit_polar_field",
-    "glide_angle",
-    "gliders",
-    "load_glider",
-    "manifold_expansion",
-    "node_focus_boundary",
-    "polar_expansion",
-    "polar_jacobian",
-    "polar_rhs",
-    "saddle_criterion",
-    "saddle_node_fold",
-    "simulate_glide",
-    "stability_along_branch",
-    "stability_criterion",
-    "stable_equilibrium_criterion",
-    "tau_delta",
-    "terminal_velocity_manifold",
-    "trace_determinant",
-]
+_LAZY = {"plot_polar_diagram": ("glidelib.plotting.polar", "plot_polar_diagram")}
+_LAZY_MODULES = ("plotting", "widgets")
 
-# velocity polar diagrams (issue 3)
-from . import widgets  # noqa: E402
-from .integrate import Trajectory, integrate  # noqa: E402
-from .plotting.polar import plot_polar_diagram  # noqa: E402
-from .polar import GlideHistory, PolarDiagram, Separatrix, glide_history, polar_diagram  # noqa: E402
 
-__all__ += [
-    "GlideHistory",
-    "PolarDiagram",
-    "Separatrix",
-    "Trajectory",
-    "glide_history",
-    "integrate",
-    "plot_polar_diagram",
-    "polar_diagram",
-]
+def __getattr__(name):
+    """Load the presentation layer on first use (PEP 562)."""
+    import importlib
+
+    if name in _LAZY:
+        module, attr = _LAZY[name]
+        value = getattr(importlib.import_module(module), attr)
+    elif name in _LAZY_MODULES:
+        value = importlib.import_module(f"{__name__}.{name}")
+    else:
+        raise AttributeError(f"module 'glidelib' has no attribute {name!r}")
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(_LAZY) | set(_LAZY_MODULES))
+
+
+__all__ = sorted(
+    [
+        "AeroCurves", "BifurcationDiagram", "BinnedCoefficients", "DataFileError", "Equilibrium",
+        "EquilibriumBranch", "FoldPoint", "GlideHistory", "GlideScales", "Glider", "GlidelibError",
+        "HopfAnalysis", "HopfPoint", "KinematicCurves", "LimitCycle", "LimitCycleBranch",
+        "ManifoldExpansion", "NoEquilibriumError", "OutOfRangeError", "PolarDiagram", "PolarExpansion",
+        "Separatrix", "SquirrelTrial", "TerminalVelocityManifold", "Trajectory", "UnknownGliderError",
+        "acceleration_magnitude", "angle_of_attack", "bifurcation_diagram", "bin_coefficients",
+        "bootstrap_curves", "cartesian_jacobian", "cartesian_rhs", "check_criteria", "classify",
+        "compare_with_supplement", "derive_equilibrium_jacobian", "epsilon", "epsilon_from_wing_loading",
+        "epsilon_table", "equilibria", "equilibrium_at", "fit_polar_field", "glide_angle", "glide_history",
+        "gliders", "hopf_analysis", "integrate", "kinematic_curves", "kinematics", "limit_cycle_branch",
+        "load_glider", "load_squirrel_trials", "manifold_expansion", "moving_window_derivative",
+        "node_focus_boundary", "periodic_orbit", "plot_polar_diagram", "polar_diagram", "polar_expansion",
+        "polar_jacobian", "polar_rhs", "saddle_criterion", "saddle_node_fold", "select_trials",
+        "simulate_glide", "stability_along_branch", "stability_criterion", "stable_equilibrium_criterion",
+        "tau_delta", "terminal_velocity_manifold", "trace_determinant",
+    ]
+)
