@@ -39,7 +39,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from .curves import AeroCurves
-from .equilibria import classify, equilibrium_state, trace_determinant
+from .equilibria import AnglesInDegrees, classify, equilibrium_state, trace_determinant
 
 __all__ = [
     "BifurcationDiagram",
@@ -83,7 +83,7 @@ def _eigenvalues(trace, det):
 
 
 @dataclass(frozen=True)
-class FoldPoint:
+class FoldPoint(AnglesInDegrees):
     """A saddle-node (fold) point of the equilibria: d(theta)/d(alpha) = 0.
 
     Attributes
@@ -103,18 +103,6 @@ class FoldPoint:
     v: float
     curvature: float
 
-    @property
-    def pitch_deg(self) -> float:
-        return float(np.rad2deg(self.pitch))
-
-    @property
-    def gamma_deg(self) -> float:
-        return float(np.rad2deg(self.gamma))
-
-    @property
-    def alpha_deg(self) -> float:
-        return float(np.rad2deg(self.alpha))
-
     def __repr__(self) -> str:
         return (
             f"FoldPoint(pitch {self.pitch_deg:.4f} deg, gamma {self.gamma_deg:.4f} deg, "
@@ -123,7 +111,7 @@ class FoldPoint:
 
 
 @dataclass(frozen=True)
-class HopfPoint:
+class HopfPoint(AnglesInDegrees):
     """A Hopf point: trace of (6.22) zero, determinant positive (6.28)-(6.29).
 
     Attributes
@@ -141,18 +129,6 @@ class HopfPoint:
     alpha: float
     v: float
     omega: float
-
-    @property
-    def pitch_deg(self) -> float:
-        return float(np.rad2deg(self.pitch))
-
-    @property
-    def gamma_deg(self) -> float:
-        return float(np.rad2deg(self.gamma))
-
-    @property
-    def alpha_deg(self) -> float:
-        return float(np.rad2deg(self.alpha))
 
     def __repr__(self) -> str:
         return (

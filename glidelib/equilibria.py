@@ -37,6 +37,7 @@ from .curves import AeroCurves
 from .errors import NoEquilibriumError
 
 __all__ = [
+    "AnglesInDegrees",
     "Equilibrium",
     "KINDS",
     "classify",
@@ -136,8 +137,25 @@ def tau_delta(curves: AeroCurves, alpha):
     return dcl / cd + 3.0, dratio + ratio**2 + 1.0
 
 
+class AnglesInDegrees:
+    """Mixin for records with ``pitch``, ``gamma`` and ``alpha`` in radians:
+    the same angles in degrees, for tables and labels."""
+
+    @property
+    def pitch_deg(self) -> float:
+        return float(np.rad2deg(self.pitch))
+
+    @property
+    def gamma_deg(self) -> float:
+        return float(np.rad2deg(self.gamma))
+
+    @property
+    def alpha_deg(self) -> float:
+        return float(np.rad2deg(self.alpha))
+
+
 @dataclass(frozen=True)
-class Equilibrium:
+class Equilibrium(AnglesInDegrees):
     """One equilibrium glide and its linear stability.
 
     Attributes
@@ -171,18 +189,6 @@ class Equilibrium:
     @property
     def determinant(self) -> float:
         return float(np.linalg.det(self.jacobian))
-
-    @property
-    def gamma_deg(self) -> float:
-        return float(np.rad2deg(self.gamma))
-
-    @property
-    def alpha_deg(self) -> float:
-        return float(np.rad2deg(self.alpha))
-
-    @property
-    def pitch_deg(self) -> float:
-        return float(np.rad2deg(self.pitch))
 
     @property
     def is_stable(self) -> bool:
