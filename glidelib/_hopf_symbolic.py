@@ -32,6 +32,16 @@ HOPF = {CL[1]: -3 * CD[0]}
 DERIVATIVE_NAMES = ("xx", "xy", "yy", "xxx", "xxy", "xyy", "yyy")
 
 
+def _tidy(expr):
+    """Cancel to one fraction, then pull common factors out of the sums.
+
+    Deterministic and quick, unlike ``sp.factor``, whose multivariate
+    factoring draws random evaluation points (its run time varied from
+    seconds to minutes between runs).
+    """
+    return sp.factor_terms(sp.cancel(expr))
+
+
 def polar_field_about_equilibrium():
     r"""(psi', r') as exact functions of (psi, r) about an equilibrium, curves as cubic Taylor polynomials."""
     cl = CL[0] + CL[1] * PSI + CL[2] * PSI**2 / 2 + CL[3] * PSI**3 / 6
@@ -53,7 +63,7 @@ def linear_part():
     """The Jacobian A of (psi', r') at the origin (compare (6.22)) and its trace and determinant."""
     g = polar_field_about_equilibrium()
     a = sp.Matrix(2, 2, lambda i, j: _at_origin(g[i], (PSI, R)[j]))
-    return a, sp.cancel(a.trace()), sp.expand(a.det())
+    return a, _tidy(a.trace()), sp.expand(a.det())
 
 
 @lru_cache(maxsize=None)
@@ -69,7 +79,7 @@ def taylor_coefficients_psi_r():
             for p in range(n + 1):
                 q = n - p
                 d = _at_origin(g[i], *([PSI] * p + [R] * q))
-                out[(i, p, q)] = sp.cancel(d / (sp.factorial(p) * sp.factorial(q)))
+                out[(i, p, q)] = _tidy(d / (sp.factorial(p) * sp.factorial(q)))
     return out
 
 
@@ -80,7 +90,7 @@ def eigenbasis():
 
 def omega_squared():
     """det A at the Hopf point (6.28) substituted: omega^2 in terms of the curves."""
-    return sp.cancel(linear_part()[2].subs(HOPF))
+    return _tidy(linear_part()[2].subs(HOPF))
 
 
 @lru_cache(maxsize=None)
@@ -106,8 +116,8 @@ def eigenbasis_derivatives():
     for name in DERIVATIVE_NAMES:
         wrt = [X if c == "x" else Y for c in name]
         for i in range(2):
-            out_big[(i, name)] = _at_origin(big_f[i], *wrt)
-            out_small[(i, name)] = _at_origin(small_f[i], *wrt)
+            out_big[(i, name)] = _tidy(_at_origin(big_f[i], *wrt))
+            out_small[(i, name)] = _tidy(_at_origin(small_f[i], *wrt))
     return out_big, out_small
 
 
@@ -141,7 +151,7 @@ def crossing_speed_expressions():
         rep[sp.diff(cd_f, al, k)] = CD[k]
     rep_0 = {cl_f: CL[0], cd_f: CD[0]}
     dtau = sp.diff(tau, al).subs(rep).subs(rep_0)
-    dtheta = sp.cancel((sp.diff(theta, al).subs(rep).subs(rep_0)))
+    dtheta = _tidy((sp.diff(theta, al).subs(rep).subs(rep_0)))
     return dtau, dtheta
 
 
@@ -200,7 +210,7 @@ def supplement_differences():
     for key, theirs in supplement_640().items():
         ours = big[key]
         diff = sp.expand((ours - theirs.subs(HOPF)) * V**2)
-        diff = sp.cancel(sp.rem(diff, W**2 - w2, W) / V**2)
+        diff = _tidy(sp.rem(diff, W**2 - w2, W) / V**2)
         if diff != 0:
             out[key] = (ours, theirs, diff)
     return out
