@@ -30,7 +30,7 @@ from scipy.integrate import solve_ivp
 
 from .curves import AeroCurves
 from .equilibria import Equilibrium
-from .model import acceleration_magnitude, cartesian_rhs, glide_angle
+from .model import acceleration_magnitude, cartesian_rhs, dimensional_cartesian_rhs, glide_angle
 from .stability import derive_equilibrium_jacobian
 
 __all__ = [
@@ -336,15 +336,9 @@ def simulate_dimensional_glide(curves: AeroCurves, pitch: float, mass: float, ar
     GlideTrajectory
         In SI units (s, m/s, m).
     """
-    k = 0.5 * rho * area / mass
-
     def rhs(t, y):
-        vx, vz = y[0], y[1]
-        v = np.hypot(vx, vz)
-        a = glide_angle(vx, vz) + pitch
-        cl = curves.cl(a, outside="extrapolate")
-        cd = curves.cd(a, outside="extrapolate")
-        return [k * v * (-cl * vz - cd * vx), k * v * (cl * vx - cd * vz) - g, vx, vz]
+        ax, az = dimensional_cartesian_rhs(curves, pitch, y[0], y[1], mass, area, rho, g, outside="extrapolate")
+        return [ax, az, y[0], y[1]]
 
     sol = solve_ivp(rhs, (0.0, float(t_max)), [float(vx0), float(vz0), 0.0, 0.0], method="RK45",
                     rtol=rtol, atol=atol, dense_output=True)

@@ -40,6 +40,7 @@ from .curves import AeroCurves
 from .equilibria import equilibria
 from .errors import DataFileError
 from .gliders import Glider, register_glider
+from .model import dimensional_cartesian_rhs
 
 __all__ = [
     "SQUIRREL_FILE",
@@ -968,13 +969,8 @@ def glide_rhs(curves: AeroCurves, vx, vz, pitch: float = 0.0, params: SquirrelPa
     with the coefficients at :math:`\alpha = \gamma + \theta`; in the
     rescaled variables this is the model's Cartesian system (main text 2.5-2.6).
     """
-    vx, vz = np.asarray(vx, dtype=float), np.asarray(vz, dtype=float)
-    v = np.hypot(vx, vz)
-    alpha = -np.arctan2(vz, vx) + pitch
-    cl = curves.cl(alpha, outside=outside)
-    cd = curves.cd(alpha, outside=outside)
-    k = 0.5 * params.rho * params.area * v / params.mass
-    return k * (-cl * vz - cd * vx), k * (cl * vx - cd * vz) - params.g
+    return dimensional_cartesian_rhs(curves, pitch, vx, vz, params.mass, params.area, params.rho,
+                                     params.g, outside=outside)
 
 
 @dataclass(frozen=True, eq=False)

@@ -28,6 +28,7 @@ __all__ = [
     "glide_angle",
     "angle_of_attack",
     "cartesian_rhs",
+    "dimensional_cartesian_rhs",
     "polar_rhs",
     "acceleration_magnitude",
     "cartesian_jacobian",
@@ -82,6 +83,27 @@ def cartesian_rhs(curves: AeroCurves, pitch, vx, vz, outside: Outside = "raise")
     cl = curves.cl(alpha, outside=outside)
     cd = curves.cd(alpha, outside=outside)
     return v * (-cl * vz - cd * vx), v * (cl * vx - cd * vz) - 1.0
+
+
+def dimensional_cartesian_rhs(curves: AeroCurves, pitch, vx, vz, mass, area, rho, g,
+                              outside: Outside = "raise"):
+    r"""Accelerations (m/s^2) of the dimensional equations, velocities in m/s.
+
+    .. math::
+
+        a_x = \frac{\rho S v}{2m}(-C_L v_z - C_D v_x), \qquad
+        a_z = \frac{\rho S v}{2m}(C_L v_x - C_D v_z) - g,
+
+    lift normal to the velocity, drag against it. With the units (2.1) this
+    is :func:`cartesian_rhs`; the chord does not appear.
+    """
+    vx = np.asarray(vx, dtype=float)
+    vz = np.asarray(vz, dtype=float)
+    alpha = glide_angle(vx, vz) + pitch
+    cl = curves.cl(alpha, outside=outside)
+    cd = curves.cd(alpha, outside=outside)
+    k = 0.5 * rho * area * np.hypot(vx, vz) / mass
+    return k * (-cl * vz - cd * vx), k * (cl * vx - cd * vz) - g
 
 
 def polar_rhs(curves: AeroCurves, pitch, gamma, v, outside: Outside = "raise"):

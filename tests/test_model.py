@@ -75,3 +75,15 @@ def test_rhs_refuses_angles_outside_the_data():
         model.cartesian_rhs(c, 0.0, 1.0, -1.0)  # alpha = 45 deg > 28.6 deg
     ax, _ = model.cartesian_rhs(c, 0.0, [1.0, 1.0], [-1.0, -0.2], outside="nan")
     assert np.isnan(ax[0]) and np.isfinite(ax[1])
+
+
+@given(states, st.floats(0.01, 2.0), st.floats(0.001, 0.5), st.floats(0.01, 0.5))
+@settings(max_examples=40, deadline=None)
+def test_dimensional_equations_are_the_rescaled_ones_in_si_units(state, mass, area, chord):
+    vx, vz, pitch = state
+    scales = gl.GlideScales.from_animal(mass, chord, area)
+    u = scales.velocity
+    ax, az = model.dimensional_cartesian_rhs(CURVES, pitch, vx * u, vz * u, mass, area, 1.204, 9.81)
+    hx, hz = model.cartesian_rhs(CURVES, pitch, vx, vz)
+    assert ax == pytest.approx(hx * scales.acceleration, rel=1e-10, abs=1e-10)
+    assert az == pytest.approx(hz * scales.acceleration, rel=1e-10, abs=1e-10)

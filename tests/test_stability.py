@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 import sympy as sp
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
 import glidelib as gl
@@ -98,7 +98,9 @@ def test_printed_stability_criterion_accepts_a_saddle():
 @settings(max_examples=200, deadline=None)
 @given(st.floats(-20, 20, **finite), st.floats(-20, 20, **finite), st.floats(0.01, 5, **finite))
 def test_classify_tau_delta_equals_classify_of_trace_and_determinant(tau, delta, k):
-    # (6.25): trace = -k tau, det = 2 k^2 Delta for any k = C_D v* > 0
+    # (6.25): trace = -k tau, det = 2 k^2 Delta for any k = C_D v* > 0; subnormal
+    # inputs are left out (scaling them by k underflows to zero and moves the border)
+    assume(all(x == 0 or abs(x) > 1e-300 for x in (tau, delta)))
     assert stability.classify_tau_delta(tau, delta) == gl.classify(-k * tau, 2 * k**2 * delta)
 
 
